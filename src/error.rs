@@ -1,0 +1,97 @@
+//! Error types of the library: every refusal says what was wrong, where, and what is allowed.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong when building or running a simulation.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A parameter is outside its allowed range.
+    #[error("invalid parameter `{name}` = {value}: {allowed}")]
+    InvalidParameter {
+        /// Parameter name as the user spells it (scenario field or FMU variable).
+        name: String,
+        /// The refused value, formatted.
+        value: String,
+        /// What would have been accepted.
+        allowed: String,
+    },
+    /// The internal time step would violate the explicit scheme's stability limit.
+    #[error(
+        "max_time_step = {requested:e} s exceeds the CFL stability limit {limit:e} s (= segment length / wave speed); use at most {limit:e} s"
+    )]
+    TimeStepAboveCfl {
+        /// Requested time step [s].
+        requested: f64,
+        /// Stability limit min(Δs/c) [s].
+        limit: f64,
+    },
+    /// A data file (survey, string table, scenario) could not be read or parsed.
+    #[error("{}{}: {message}", path.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
+    File {
+        /// The file concerned.
+        path: PathBuf,
+        /// 1-based line, where known.
+        line: Option<u64>,
+        /// What was wrong, naming the field.
+        message: String,
+    },
+    /// A step input (hook displacement, WOB, step size) is not usable.
+    #[error("invalid input `{name}` = {value}: {allowed}")]
+    InvalidInput {
+        /// Input name.
+        name: &'static str,
+        /// The refused value.
+        value: f64,
+        /// What is allowed.
+        allowed: &'static str,
+    },
+    /// The solution became non-finite (should not happen inside the stability limit).
+    #[error("the solution became non-finite at t = {time} s (node {node})")]
+    NonFinite {
+        /// Simulation time [s].
+        time: f64,
+        /// Node index (0 = hook).
+        node: usize,
+    },
+}
+
+/// Result alias of the library.
+pub type Result<T> = std::result::Result<T, Error>;
+
+impl Error {
+    /// Shorthand for [`Error::InvalidParameter`].
+    pub fn param(name: &str, value: impl std::fmt::Display, allowed: &str) -> Self {
+        Error::InvalidParameter {
+            name: name.to_string(),
+            value: value.to_string(),
+            allowed: allowed.to_string(),
+        }
+    }
+
+    /// Shorthand for [`Error::File`].
+    pub fn file(path: impl Into<PathBuf>, line: Option<u64>, message: impl Into<String>) -> Self {
+        Error::File {
+            path: path.into(),
+            line,
+            message: message.into(),
+        }
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub fn require_positive(name: &str, value: f64) -> Result<()> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::param(name, value, "must be a finite number > 0"))
+    }
+}
+
+/// Checks that `value` is finite and >= 0.
+pub fn require_non_negative(name: &str, value: f64) -> Result<()> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::param(name, value, "must be a finite number >= 0"))
+    }
+}

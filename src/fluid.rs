@@ -1,0 +1,162 @@
+//! Drilling fluid: Bingham-plastic friction losses and wall shear (Eqs. 8-13), used for
+//! the steady pressure profiles inside the pipe and in the annulus (Eqs. 21-22).
+//!
+//! Flow convention (SPEC §2): the pump drives the mud **down the pipe** and **up the
+//! annulus**. Inside, friction lowers the pressure going down (Eq. 8: − loss); in the
+//! annulus it raises the pressure going down (Eq. 9: + loss). The inner flow drags the pipe
+//! down (+π τ_wi D_i in f), the annular flow drags it up (−π τ_wo D_o).
+//!
+//! Reynolds number of a Bingham plastic: Re = ρ v̄ D_h / μ_a with the apparent viscosity of
+//! Bourgoyne et al., *Applied Drilling Engineering* (SPE Textbook Series 2, 1986, §4.6):
+//! pipe μ_a = PV + YP·D/(6 v̄), annulus (slot approximation) μ_a = PV + YP·(D_w − D_o)/(8 v̄),
+//! which are the field-unit formulas μ_a = μ_p + 6.66 τ_y d/v̄ and μ_p + 5 τ_y (d₂−d₁)/v̄
+//! written in SI. Friction factors are the paper's Darcy factors (Eqs. 12-13), laminar
+//! 64/Re (pipe) or 96/Re (annulus) up to Re = 2000, Blasius 0.3164/Re^0.25 above 3000,
+//! linear interpolation in Re between.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result, require_non_negative, require_positive};
+
+/// Gravitational acceleration [m/s²].
+pub const GRAVITY_M_S2: f64 = 9.81;
+/// Reynolds number up to which the flow is laminar.
+const RE_LAMINAR: f64 = 2000.0;
+/// Reynolds number from which the flow is turbulent.
+const RE_TURBULENT: f64 = 3000.0;
+
+/// The drilling fluid and its circulation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Fluid {
+    /// Whether the string is in mud at all (false: in air, no buoyancy).
+    pub enabled: bool,
+    /// Mud density [kg/m³].
+    pub density: f64,
+    /// Bingham plastic viscosity PV [Pa·s].
+    pub plastic_viscosity: f64,
+    /// Bingham yield point YP [Pa].
+    pub yield_point: f64,
+    /// Pump rate [m³/s].
+    pub pump_rate: f64,
+    /// Annular pressure at surface (gauge) [Pa].
+    pub annulus_back_pressure: f64,
+    /// Hole (wellbore) diameter [m].
+    pub hole_diameter: f64,
+    /// Viscous drag of the mud on the moving pipe, force per length per velocity
+    /// [N·s/m²]: the optional damping of SPEC §2. 0 (the default) keeps the paper's model,
+    /// which has none.
+    pub pipe_drag_coefficient: f64,
+}
+
+impl Default for Fluid {
+    /// The paper's mud (1.1 g/cm³, PV 20 mPa·s, YP 3 Pa), enabled, no circulation,
+    /// in an 8.5-inch hole (the paper gives no hole size).
+    fn default() -> Self {
+        Fluid {
+            enabled: true,
+            density: 1100.0,
+            plastic_viscosity: 0.020,
+            yield_point: 3.0,
+            pump_rate: 0.0,
+            annulus_back_pressure: 0.0,
+            hole_diameter: 8.5 * crate::drillstring::INCH_M,
+            pipe_drag_coefficient: 0.0,
+        }
+    }
+}
+
+/// Friction loss and wall shear of one steady flow.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FlowLoss {
+    /// Frictional pressure gradient λ/D_h · ρ v²/2 [Pa/m].
+    pub pressure_gradient: f64,
+    /// Wall shear stress τ_w = λ/4 · ρ v²/2 [Pa].
+    pub wall_shear: f64,
+}
+
+impl Fluid {
+    /// Checks the numbers (only those that matter when the fluid is enabled).
+    pub fn validate(&self) -> Result<()> {
+        if !self.enabled {
+            return Ok(());
+        }
+        require_positive("mud_density", self.density)?;
+        require_positive("plastic_viscosity", self.plastic_viscosity)?;
+        require_non_negative("yield_point", self.yield_point)?;
+        require_non_negative("pump_rate", self.pump_rate)?;
+        require_positive("hole_diameter", self.hole_diameter)?;
+        require_non_negative("pipe_drag_coefficient", self.pipe_drag_coefficient)?;
+        if !self.annulus_back_pressure.is_finite() {
+            return Err(Error::param(
+                "annulus_back_pressure",
+                self.annulus_back_pressure,
+                "must be finite",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Mud drag coefficient in force, 0 without mud [N·s/m²].
+    pub fn effective_drag(&self) -> f64 {
+        if self.enabled {
+            self.pipe_drag_coefficient
+        } else {
+            0.0
+        }
+    }
+
+    /// Density of the mud the string sits in (0 when the fluid is disabled) [kg/m³].
+    pub fn effective_density(&self) -> f64 {
+        if self.enabled { self.density } else { 0.0 }
+    }
+
+    /// Flow inside a pipe of inner diameter `id` (Eqs. 8, 10, 12).
+    pub fn pipe_flow(&self, id: f64) -> FlowLoss {
+        let area = std::f64::consts::FRAC_PI_4 * id * id;
+        self.flow(area, id, 6.0, 64.0)
+    }
+
+    /// Flow in the annulus between the hole and a pipe of outer diameter `od` (Eqs. 9, 11, 13).
+    pub fn annular_flow(&self, od: f64) -> FlowLoss {
+        let dh = self.hole_diameter - od;
+        let area = std::f64::consts::FRAC_PI_4 * (self.hole_diameter.powi(2) - od * od);
+        self.flow(area, dh, 8.0, 96.0)
+    }
+
+    /// Darcy friction factor from the Reynolds number (Eqs. 12-13).
+    pub fn friction_factor(reynolds: f64, laminar_constant: f64) -> f64 {
+        let laminar = |re: f64| laminar_constant / re;
+        let turbulent = |re: f64| 0.3164 / re.powf(0.25);
+        if reynolds <= RE_LAMINAR {
+            laminar(reynolds)
+        } else if reynolds > RE_TURBULENT {
+            turbulent(reynolds)
+        } else {
+            let x = (reynolds - RE_LAMINAR) / (RE_TURBULENT - RE_LAMINAR);
+            (1.0 - x) * laminar(RE_LAMINAR) + x * turbulent(RE_TURBULENT)
+        }
+    }
+
+    fn flow(
+        &self,
+        area: f64,
+        hydraulic_diameter: f64,
+        yield_divisor: f64,
+        laminar: f64,
+    ) -> FlowLoss {
+        if !self.enabled || self.pump_rate == 0.0 || area <= 0.0 {
+            return FlowLoss::default();
+        }
+        let velocity = self.pump_rate / area;
+        let apparent_viscosity = self.plastic_viscosity
+            + self.yield_point * hydraulic_diameter / (yield_divisor * velocity);
+        let reynolds = self.density * velocity * hydraulic_diameter / apparent_viscosity;
+        let lambda = Fluid::friction_factor(reynolds, laminar);
+        let dynamic_pressure = 0.5 * self.density * velocity * velocity;
+        FlowLoss {
+            pressure_gradient: lambda / hydraulic_diameter * dynamic_pressure,
+            wall_shear: lambda / 4.0 * dynamic_pressure,
+        }
+    }
+}

@@ -1,0 +1,22 @@
+//! DynamicTorqueDrag: the dynamic soft-string torque-and-drag model of the paper
+//! "Dynamic Torque and Drag Model" (see `SPEC.md`), as a library.
+//!
+//! Build a [`ModelConfig`] (the paper's case by default), turn it into a [`Simulation`]
+//! with [`ModelConfig::build`], then [`Simulation::advance`] it step by step with the hook
+//! displacement and WOB as inputs and read [`Simulation::outputs`]. The FMU (`fmi2`) and the
+//! command-line tool `dtd` are thin layers over exactly this.
+
+pub mod config;
+pub mod drillstring;
+pub mod error;
+pub mod fluid;
+pub mod friction;
+pub mod mesh;
+pub mod models;
+pub mod solver;
+pub mod well;
+
+pub use config::{ModelConfig, Numerics, StringConfig};
+pub use error::{Error, Result};
+pub use friction::{FrictionModel, InitialFriction};
+pub use solver::{Outputs, Profile, Simulation, State, StepInput};

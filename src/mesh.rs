@@ -1,0 +1,202 @@
+//! Discretisation (Fig. 4): nodes from the hook (node 0) to the bit (node n), segments
+//! between them. Everything constant in time is computed here, once, as plain arrays:
+//! per segment the stiffness, distributed load f, the pressure term of Eq. 5, geometry and
+//! weight for the contact force; per node the lumped mass of Eq. 20 and its load share.
+//!
+//! Each pipe section is cut into equal segments no longer than the requested Δs, so a
+//! section change always falls on a node (the lumped-mass node of Eq. 20; used at every
+//! node, it also covers uniform strings).
+
+use crate::drillstring::DrillString;
+use crate::error::{Result, require_positive};
+use crate::fluid::{Fluid, GRAVITY_M_S2};
+use crate::well::Well;
+
+/// Per-segment and per-node constants of a discretised string in its well.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    /// Measured depth of each node [m].
+    pub node_md: Vec<f64>,
+    /// Lumped node mass (Eq. 20) [kg].
+    pub node_mass: Vec<f64>,
+    /// Node share of the distributed load f, (f_{i−1}Δs_{i−1} + f_iΔs_i)/2 [N].
+    pub node_load: Vec<f64>,
+    /// Mud drag of the node, coefficient × (Δs_{i−1} + Δs_i)/2 [N·s/m].
+    pub node_drag: Vec<f64>,
+    /// Inner pressure at each node [Pa].
+    pub inner_pressure: Vec<f64>,
+    /// Annular pressure at each node [Pa].
+    pub annular_pressure: Vec<f64>,
+    /// Segment length Δs [m].
+    pub seg_length: Vec<f64>,
+    /// Axial stiffness EA/Δs [N/m].
+    pub seg_stiffness: Vec<f64>,
+    /// Pressure term of Eq. 5, (1 − 2ν)(P_i A_i − P_o A_o) at the segment middle [N].
+    pub seg_pressure_term: Vec<f64>,
+    /// Distributed load f = q_e g cos φ + π τ_wi D_i − π τ_wo D_o [N/m] (Eq. 14).
+    pub seg_load: Vec<f64>,
+    /// Curvature k [1/m].
+    pub seg_curvature: Vec<f64>,
+    /// q_e g n_z [N/m].
+    pub seg_weight_normal: Vec<f64>,
+    /// q_e g b_z [N/m].
+    pub seg_weight_binormal: Vec<f64>,
+    /// Steel mass per length ρ_s A_s [kg/m] (centripetal term of Eq. 4).
+    pub seg_linear_mass: Vec<f64>,
+    /// Inclination at the segment middle [rad].
+    pub seg_inclination: Vec<f64>,
+    /// Inner area A_i of the top segment [m²] (real force at the hook).
+    pub top_inner_area: f64,
+    /// Outer area A_o of the top segment [m²].
+    pub top_outer_area: f64,
+    /// Smallest Δs / c over the segments: the CFL limit of the explicit scheme [s].
+    pub cfl_limit: f64,
+}
+
+/// Contact force per length between string and wellbore (Eq. 4 with the SPEC §2 fix):
+/// N = sqrt((F k + q_e g n_z − ρ_s A_s v² k)² + (q_e g b_z)²) [N/m].
+#[inline(always)]
+pub fn contact_force(
+    force: f64,
+    curvature: f64,
+    weight_normal: f64,
+    weight_binormal: f64,
+    linear_mass: f64,
+    velocity: f64,
+) -> f64 {
+    let normal = force * curvature + weight_normal - linear_mass * velocity * velocity * curvature;
+    (normal * normal + weight_binormal * weight_binormal).sqrt()
+}
+
+impl Mesh {
+    /// Cuts `string` in `well` into segments of at most `segment_length`, in `fluid`.
+    pub fn new(
+        well: &Well,
+        string: &DrillString,
+        fluid: &Fluid,
+        segment_length: f64,
+    ) -> Result<Self> {
+        require_positive("segment_length", segment_length)?;
+        fluid.validate()?;
+        let rho_mud = fluid.effective_density();
+        // Top down: (section, segment length) per segment.
+        let mut segs = Vec::new();
+        for section in string.sections().iter().rev() {
+            let length = section.length.expect("resolved by DrillString::new");
+            let count = (length / segment_length - 1e-9).ceil().max(1.0) as usize;
+            segs.extend(std::iter::repeat_n((section, length / count as f64), count));
+        }
+        let n_seg = segs.len();
+        let mut node_md = vec![0.0; n_seg + 1];
+        for (i, (_, ds)) in segs.iter().enumerate() {
+            node_md[i + 1] = node_md[i] + ds;
+        }
+        let mut mesh = Mesh {
+            node_md,
+            node_mass: vec![0.0; n_seg + 1],
+            node_load: vec![0.0; n_seg + 1],
+            node_drag: vec![0.0; n_seg + 1],
+            inner_pressure: vec![0.0; n_seg + 1],
+            annular_pressure: vec![0.0; n_seg + 1],
+            seg_length: Vec::with_capacity(n_seg),
+            seg_stiffness: Vec::with_capacity(n_seg),
+            seg_pressure_term: Vec::with_capacity(n_seg),
+            seg_load: Vec::with_capacity(n_seg),
+            seg_curvature: Vec::with_capacity(n_seg),
+            seg_weight_normal: Vec::with_capacity(n_seg),
+            seg_weight_binormal: Vec::with_capacity(n_seg),
+            seg_linear_mass: Vec::with_capacity(n_seg),
+            seg_inclination: Vec::with_capacity(n_seg),
+            top_inner_area: 0.0,
+            top_outer_area: 0.0,
+            cfl_limit: f64::INFINITY,
+        };
+        let frames: Vec<_> = (0..n_seg)
+            .map(|i| well.frame_at(0.5 * (mesh.node_md[i] + mesh.node_md[i + 1])))
+            .collect();
+        // Annulus top down from the back pressure (Eq. 22), inside bottom up from the
+        // annular pressure at the bit (Eq. 21).
+        mesh.annular_pressure[0] = if fluid.enabled {
+            fluid.annulus_back_pressure
+        } else {
+            0.0
+        };
+        for (i, ((section, ds), frame)) in segs.iter().zip(&frames).enumerate() {
+            let gradient = rho_mud * GRAVITY_M_S2 * frame.inclination.cos()
+                + fluid.annular_flow(section.od).pressure_gradient;
+            mesh.annular_pressure[i + 1] = mesh.annular_pressure[i] + ds * gradient;
+        }
+        mesh.inner_pressure[n_seg] = mesh.annular_pressure[n_seg];
+        for (i, ((section, ds), frame)) in segs.iter().zip(&frames).enumerate().rev() {
+            let gradient = rho_mud * GRAVITY_M_S2 * frame.inclination.cos()
+                - fluid.pipe_flow(section.id).pressure_gradient;
+            mesh.inner_pressure[i] = mesh.inner_pressure[i + 1] - ds * gradient;
+        }
+        for (i, ((section, ds), frame)) in segs.iter().zip(&frames).enumerate() {
+            let area_in = std::f64::consts::FRAC_PI_4 * section.id * section.id;
+            let area_out = std::f64::consts::FRAC_PI_4 * section.od * section.od;
+            let steel = section.steel_area();
+            // Eq. 3 with the SPEC fix: a mass per length, times g in the force balance.
+            let buoyed_weight = (section.linear_mass - rho_mud * steel) * GRAVITY_M_S2;
+            let shear_in = fluid.pipe_flow(section.id).wall_shear;
+            let shear_out = fluid.annular_flow(section.od).wall_shear;
+            let load = buoyed_weight * frame.inclination.cos()
+                + std::f64::consts::PI * (shear_in * section.id - shear_out * section.od);
+            let p_in = 0.5 * (mesh.inner_pressure[i] + mesh.inner_pressure[i + 1]);
+            let p_out = 0.5 * (mesh.annular_pressure[i] + mesh.annular_pressure[i + 1]);
+            let ea = section.young_modulus * steel;
+            mesh.seg_length.push(*ds);
+            mesh.seg_stiffness.push(ea / ds);
+            mesh.seg_pressure_term
+                .push((1.0 - 2.0 * section.poisson_ratio) * (p_in * area_in - p_out * area_out));
+            mesh.seg_load.push(load);
+            mesh.seg_curvature.push(frame.curvature);
+            mesh.seg_weight_normal.push(buoyed_weight * frame.n_z);
+            mesh.seg_weight_binormal.push(buoyed_weight * frame.b_z);
+            mesh.seg_linear_mass.push(section.linear_mass);
+            mesh.seg_inclination.push(frame.inclination);
+            let wave_speed = (section.young_modulus * steel / section.linear_mass).sqrt();
+            mesh.cfl_limit = mesh.cfl_limit.min(ds / wave_speed);
+            for node in [i, i + 1] {
+                mesh.node_mass[node] += 0.5 * section.linear_mass * ds;
+                mesh.node_load[node] += 0.5 * load * ds;
+                mesh.node_drag[node] += 0.5 * fluid.effective_drag() * ds;
+            }
+            if i == 0 {
+                mesh.top_inner_area = area_in;
+                mesh.top_outer_area = area_out;
+            }
+        }
+        Ok(mesh)
+    }
+
+    /// Number of segments (the bit is node `segments()`).
+    pub fn segments(&self) -> usize {
+        self.seg_length.len()
+    }
+
+    /// Contact force per length on segment `i` for effective force `force` and velocity `v`.
+    #[inline(always)]
+    pub fn segment_contact(&self, i: usize, force: f64, v: f64) -> f64 {
+        contact_force(
+            force,
+            self.seg_curvature[i],
+            self.seg_weight_normal[i],
+            self.seg_weight_binormal[i],
+            self.seg_linear_mass[i],
+            v,
+        )
+    }
+
+    /// Effective force of segment `i` from the node displacements (Eq. 5 solved for F).
+    #[inline(always)]
+    pub fn segment_force(&self, i: usize, u_top: f64, u_bottom: f64) -> f64 {
+        self.seg_stiffness[i] * (u_bottom - u_top) - self.seg_pressure_term[i]
+    }
+
+    /// Real axial force at the hook from the effective one (Eq. 2: F_a = F + P_i A_i − P_o A_o).
+    pub fn real_top_force(&self, effective: f64) -> f64 {
+        effective + self.inner_pressure[0] * self.top_inner_area
+            - self.annular_pressure[0] * self.top_outer_area
+    }
+}

@@ -1,0 +1,331 @@
+//! Well trajectory: the paper's profile or a survey table, interpolated by the
+//! minimum-curvature method, giving per measured depth the inclination φ, curvature k and
+//! the vertical components n_z, b_z of the Frenet normal and binormal.
+//!
+//! Axes: x north, y east, z **down**. Between two survey stations the minimum-curvature
+//! method puts the well on a circular arc, so the tangent is the spherical interpolation
+//! of the two station tangents and the curvature is dogleg / ΔMD.
+//!
+//! Convention where k = 0 (straight hole, the Frenet normal is undefined): the normal is
+//! taken as the high-side unit vector ∂t/∂φ = (cos φ cos A, cos φ sin A, −sin φ), so
+//! n_z = −sin φ and b_z = 0. The contact force of Eq. 4 only needs n_z² + b_z² = sin² φ
+//! there (the weight component normal to the pipe), which this satisfies, and it is the
+//! limit of a build section as its curvature goes to zero.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result, require_non_negative, require_positive};
+
+/// Dogleg below which an interval is treated as straight [rad].
+const STRAIGHT_DOGLEG_RAD: f64 = 1e-9;
+
+/// Which well: the paper's profile (vertical to the kick-off, constant-radius build, hold
+/// to TD) or, when `survey_file` is given, a survey table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WellConfig {
+    /// Kick-off depth [m MD].
+    pub kop_depth: f64,
+    /// Radius of the build section [m].
+    pub build_radius: f64,
+    /// Inclination at the end of the build [rad]; degrees in files.
+    #[serde(rename = "final_inclination_deg", with = "degrees")]
+    pub final_inclination: f64,
+    /// Azimuth of the build and hold [rad]; degrees in files.
+    #[serde(rename = "azimuth_deg", with = "degrees")]
+    pub azimuth: f64,
+    /// Total (measured) depth [m]; also the bit depth.
+    pub total_depth: f64,
+    /// Survey CSV (MD, inclination, azimuth); replaces the profile when given.
+    pub survey_file: Option<PathBuf>,
+}
+
+/// Serde helper: an angle stored in radians, written in degrees.
+mod degrees {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(rad: &f64, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_f64(rad.to_degrees())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        f64::deserialize(d).map(f64::to_radians)
+    }
+}
+
+impl Default for WellConfig {
+    /// The paper's well: KOP 1000 m, R = 300 m, 90°, TD 2700 m MD.
+    fn default() -> Self {
+        WellConfig {
+            kop_depth: 1000.0,
+            build_radius: 300.0,
+            final_inclination: std::f64::consts::FRAC_PI_2,
+            azimuth: 0.0,
+            total_depth: 2700.0,
+            survey_file: None,
+        }
+    }
+}
+
+/// One survey station.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Station {
+    /// Measured depth [m].
+    pub md: f64,
+    /// Inclination from vertical [rad].
+    pub inclination: f64,
+    /// Azimuth from north [rad].
+    pub azimuth: f64,
+}
+
+/// Local geometry of the well at one measured depth.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    /// Inclination φ [rad].
+    pub inclination: f64,
+    /// Curvature k [1/m].
+    pub curvature: f64,
+    /// Vertical (downward) component of the Frenet normal.
+    pub n_z: f64,
+    /// Vertical (downward) component of the Frenet binormal.
+    pub b_z: f64,
+}
+
+/// A well trajectory as survey stations joined by minimum-curvature arcs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Well {
+    stations: Vec<Station>,
+}
+
+fn tangent(inclination: f64, azimuth: f64) -> Vector3<f64> {
+    Vector3::new(
+        inclination.sin() * azimuth.cos(),
+        inclination.sin() * azimuth.sin(),
+        inclination.cos(),
+    )
+}
+
+fn high_side(inclination: f64, azimuth: f64) -> Vector3<f64> {
+    Vector3::new(
+        inclination.cos() * azimuth.cos(),
+        inclination.cos() * azimuth.sin(),
+        -inclination.sin(),
+    )
+}
+
+impl Well {
+    /// Builds a well from stations (MD strictly increasing from 0).
+    pub fn from_stations(stations: Vec<Station>) -> Result<Self> {
+        if stations.len() < 2 {
+            return Err(Error::param(
+                "survey",
+                format!("{} stations", stations.len()),
+                "needs at least 2 stations",
+            ));
+        }
+        if stations[0].md != 0.0 {
+            return Err(Error::param(
+                "survey md",
+                stations[0].md,
+                "the first station must be at MD 0 (surface)",
+            ));
+        }
+        for pair in stations.windows(2) {
+            if !(pair[1].md > pair[0].md) {
+                return Err(Error::param(
+                    "survey md",
+                    pair[1].md,
+                    "measured depths must increase strictly",
+                ));
+            }
+        }
+        Ok(Well { stations })
+    }
+
+    /// The survey file of `config` (relative to `base`) if it names one, else its profile.
+    pub fn from_config(config: &WellConfig, base: &Path) -> Result<Self> {
+        match &config.survey_file {
+            Some(file) => Well::from_survey_csv(&base.join(file)),
+            None => Well::from_profile(config),
+        }
+    }
+
+    /// The paper's profile as four stations: surface, kick-off, end of build, TD.
+    pub fn from_profile(p: &WellConfig) -> Result<Self> {
+        require_non_negative("kop_depth", p.kop_depth)?;
+        require_positive("build_radius", p.build_radius)?;
+        require_positive("total_depth", p.total_depth)?;
+        if !(p.final_inclination.is_finite()
+            && p.final_inclination >= 0.0
+            && p.final_inclination <= std::f64::consts::PI)
+        {
+            return Err(Error::param(
+                "final_inclination",
+                p.final_inclination,
+                "must be in [0, pi] rad",
+            ));
+        }
+        if !p.azimuth.is_finite() {
+            return Err(Error::param("azimuth", p.azimuth, "must be finite"));
+        }
+        let end_of_build = p.kop_depth + p.build_radius * p.final_inclination;
+        if end_of_build > p.total_depth {
+            return Err(Error::param(
+                "total_depth",
+                p.total_depth,
+                &format!("must reach the end of the build at {end_of_build:.1} m MD"),
+            ));
+        }
+        let mut stations = vec![Station {
+            md: 0.0,
+            inclination: 0.0,
+            azimuth: p.azimuth,
+        }];
+        for md in [p.kop_depth, end_of_build, p.total_depth] {
+            let inclination = if md > p.kop_depth {
+                p.final_inclination
+            } else {
+                0.0
+            };
+            if md > stations.last().expect("one station").md {
+                stations.push(Station {
+                    md,
+                    inclination,
+                    azimuth: p.azimuth,
+                });
+            }
+        }
+        Well::from_stations(stations)
+    }
+
+    /// Reads a survey CSV: a header, then MD [m], inclination [deg], azimuth [deg].
+    pub fn from_survey_csv(path: &Path) -> Result<Self> {
+        let mut reader = csv::ReaderBuilder::new()
+            .trim(csv::Trim::All)
+            .comment(Some(b'#'))
+            .from_path(path)
+            .map_err(|e| Error::file(path, None, format!("cannot open survey: {e}")))?;
+        let headers = reader
+            .headers()
+            .map_err(|e| Error::file(path, Some(1), format!("cannot read header: {e}")))?
+            .clone();
+        let expected = ["md", "inc", "az"];
+        if headers.len() < 3
+            || !headers
+                .iter()
+                .zip(expected)
+                .all(|(h, e)| h.to_ascii_lowercase().starts_with(e))
+        {
+            return Err(Error::file(
+                path,
+                Some(1),
+                format!(
+                    "header must name the columns md, inclination, azimuth (MD in m, angles in deg); found `{}`",
+                    headers.iter().collect::<Vec<_>>().join(",")
+                ),
+            ));
+        }
+        let mut stations = Vec::new();
+        for record in reader.records() {
+            let record = record.map_err(|e| {
+                let line = e.position().map(|p| p.line());
+                Error::file(path, line, format!("malformed row: {e}"))
+            })?;
+            let line = record.position().map(|p| p.line());
+            let field = |i: usize| -> Result<f64> {
+                let text = record.get(i).unwrap_or("");
+                text.parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| {
+                        Error::file(
+                            path,
+                            line,
+                            format!("field `{}`: `{text}` is not a number", &headers[i]),
+                        )
+                    })
+            };
+            let (md, inc, az) = (field(0)?, field(1)?, field(2)?);
+            if !(0.0..=180.0).contains(&inc) {
+                return Err(Error::file(
+                    path,
+                    line,
+                    format!("field `{}`: {inc} is outside 0..180 deg", &headers[1]),
+                ));
+            }
+            if let Some(prev) = stations.last().map(|s: &Station| s.md) {
+                if md <= prev {
+                    return Err(Error::file(
+                        path,
+                        line,
+                        format!(
+                            "field `{}`: {md} m does not increase (previous {prev} m)",
+                            &headers[0]
+                        ),
+                    ));
+                }
+            } else if md != 0.0 {
+                return Err(Error::file(
+                    path,
+                    line,
+                    format!(
+                        "field `{}`: the first station must be at MD 0, found {md}",
+                        &headers[0]
+                    ),
+                ));
+            }
+            stations.push(Station {
+                md,
+                inclination: inc.to_radians(),
+                azimuth: az.to_radians(),
+            });
+        }
+        Well::from_stations(stations).map_err(|e| Error::file(path, None, e.to_string()))
+    }
+
+    /// Measured depth of the last station [m].
+    pub fn total_depth(&self) -> f64 {
+        self.stations.last().expect("validated: >= 2 stations").md
+    }
+
+    /// The survey stations.
+    pub fn stations(&self) -> &[Station] {
+        &self.stations
+    }
+
+    /// Minimum-curvature geometry at measured depth `md` (clamped to the well).
+    pub fn frame_at(&self, md: f64) -> Frame {
+        let md = md.clamp(0.0, self.total_depth());
+        let j = self
+            .stations
+            .windows(2)
+            .position(|w| md <= w[1].md)
+            .unwrap_or(self.stations.len() - 2);
+        let (a, b) = (self.stations[j], self.stations[j + 1]);
+        let (t1, t2) = (
+            tangent(a.inclination, a.azimuth),
+            tangent(b.inclination, b.azimuth),
+        );
+        let dogleg = t1.dot(&t2).clamp(-1.0, 1.0).acos();
+        let x = (md - a.md) / (b.md - a.md);
+        let (t, n, curvature) = if dogleg < STRAIGHT_DOGLEG_RAD {
+            let inc = t1.z.clamp(-1.0, 1.0).acos();
+            (t1, high_side(inc, a.azimuth), 0.0)
+        } else {
+            let s = dogleg.sin();
+            let t = (t1 * ((1.0 - x) * dogleg).sin() + t2 * (x * dogleg).sin()) / s;
+            let n = (t2 * (x * dogleg).cos() - t1 * ((1.0 - x) * dogleg).cos()) / s;
+            (t, n, dogleg / (b.md - a.md))
+        };
+        let binormal = t.cross(&n);
+        Frame {
+            inclination: t.z.clamp(-1.0, 1.0).acos(),
+            curvature,
+            n_z: n.z,
+            b_z: binormal.z,
+        }
+    }
+}
