@@ -32,7 +32,7 @@ pub struct Fluid {
     /// Whether the string is in mud at all (false: in air, no buoyancy).
     pub enabled: bool,
     /// Mud density [kg/m³].
-    pub density: f64,
+    pub mud_density: f64,
     /// Bingham plastic viscosity PV [Pa·s].
     pub plastic_viscosity: f64,
     /// Bingham yield point YP [Pa].
@@ -55,7 +55,7 @@ impl Default for Fluid {
     fn default() -> Self {
         Fluid {
             enabled: true,
-            density: 1100.0,
+            mud_density: 1100.0,
             plastic_viscosity: 0.020,
             yield_point: 3.0,
             pump_rate: 0.0,
@@ -81,7 +81,7 @@ impl Fluid {
         if !self.enabled {
             return Ok(());
         }
-        require_positive("mud_density", self.density)?;
+        require_positive("mud_density", self.mud_density)?;
         require_positive("plastic_viscosity", self.plastic_viscosity)?;
         require_non_negative("yield_point", self.yield_point)?;
         require_non_negative("pump_rate", self.pump_rate)?;
@@ -108,7 +108,7 @@ impl Fluid {
 
     /// Density of the mud the string sits in (0 when the fluid is disabled) [kg/m³].
     pub fn effective_density(&self) -> f64 {
-        if self.enabled { self.density } else { 0.0 }
+        if self.enabled { self.mud_density } else { 0.0 }
     }
 
     /// Flow inside a pipe of inner diameter `id` (Eqs. 8, 10, 12).
@@ -151,9 +151,9 @@ impl Fluid {
         let velocity = self.pump_rate / area;
         let apparent_viscosity = self.plastic_viscosity
             + self.yield_point * hydraulic_diameter / (yield_divisor * velocity);
-        let reynolds = self.density * velocity * hydraulic_diameter / apparent_viscosity;
+        let reynolds = self.mud_density * velocity * hydraulic_diameter / apparent_viscosity;
         let lambda = Fluid::friction_factor(reynolds, laminar);
-        let dynamic_pressure = 0.5 * self.density * velocity * velocity;
+        let dynamic_pressure = 0.5 * self.mud_density * velocity * velocity;
         FlowLoss {
             pressure_gradient: lambda / hydraulic_diameter * dynamic_pressure,
             wall_shear: lambda / 4.0 * dynamic_pressure,

@@ -13,6 +13,7 @@ pub mod fluid;
 pub mod friction;
 pub mod mesh;
 pub mod models;
+pub mod scenario;
 pub mod solver;
 pub mod well;
 

@@ -82,20 +82,20 @@ pub struct State {
 pub struct Outputs {
     /// Time [s].
     pub time: f64,
-    /// Hook load: the real axial force the hook exerts on the string, upward positive [N].
-    pub hook_load: f64,
     /// Hook displacement [m, + down].
     pub hook_displacement: f64,
     /// Weight on bit [N].
     pub wob: f64,
+    /// Hook load: the real axial force the hook exerts on the string, upward positive [N].
+    pub hook_load: f64,
     /// Bit displacement since the start [m, + down].
     pub bit_displacement: f64,
     /// Bit velocity [m/s, + down].
     pub bit_velocity: f64,
-    /// Change of the string's length since the start (bit minus hook displacement) [m].
-    pub string_stretch: f64,
     /// Fraction of the free nodes (all but the hook node) that stick [1].
     pub stick_fraction: f64,
+    /// Change of the string's length since the start (bit minus hook displacement) [m].
+    pub string_stretch: f64,
     /// Smallest effective axial force along the string [N] (negative = compression).
     pub min_effective_force: f64,
     /// Largest effective axial force along the string [N].

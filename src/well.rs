@@ -134,7 +134,7 @@ impl Well {
             ));
         }
         for pair in stations.windows(2) {
-            if !(pair[1].md > pair[0].md) {
+            if pair[1].md.partial_cmp(&pair[0].md) != Some(std::cmp::Ordering::Greater) {
                 return Err(Error::param(
                     "survey md",
                     pair[1].md,

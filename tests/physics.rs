@@ -1,5 +1,6 @@
 //! Verification of the solver against independent results (issue 2, item 10). Each test
 //! says in a comment what it compares with.
+#![allow(clippy::field_reassign_with_default)]
 
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::path::Path;
@@ -143,7 +144,8 @@ fn hanging_hook_load_equals_buoyed_weight() {
     let length = 2000.0;
     let c = vertical(length);
     let pipe = &c.string.sections[0];
-    let expected = (pipe.linear_mass - c.fluid.density * pipe.steel_area()) * GRAVITY_M_S2 * length;
+    let expected =
+        (pipe.linear_mass - c.fluid.mud_density * pipe.steel_area()) * GRAVITY_M_S2 * length;
     let mut sim = build(&c, 0.0);
     let at_rest = sim.outputs().hook_load;
     assert!(
@@ -361,7 +363,7 @@ fn force_is_continuous_across_section_change() {
     };
     c.string.sections = vec![collar.clone(), Section::paper_drill_pipe()];
     let pipe = &c.string.sections[1];
-    let rho = c.fluid.density;
+    let rho = c.fluid.mud_density;
     let collar_weight =
         (collar.linear_mass - rho * collar.steel_area()) * GRAVITY_M_S2 * collar_length;
     let total = collar_weight

@@ -1,0 +1,218 @@
+//! `dtd`: the command-line tool. Runs a scenario file with the same solver the FMU uses,
+//! writes CSV and PNG results, prints static soft-string loads, and benchmarks the solver.
+
+mod plot;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::{Parser, Subcommand};
+use dynamic_torque_drag::models::{StaticMode, static_hook_load};
+use dynamic_torque_drag::scenario::{HookProfile, Scenario, ScenarioFile, WobProfile};
+use dynamic_torque_drag::{FrictionModel, ModelConfig, Outputs, Simulation};
+
+#[derive(Parser)]
+#[command(
+    name = "dtd",
+    version,
+    about = "Dynamic torque and drag of a drill string"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scenario: writes timeseries.csv, profile.csv, hook_load.png, profile.png.
+    Run {
+        /// Scenario TOML file (see scenarios/).
+        scenario: PathBuf,
+        /// Output folder (created if missing).
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// Print the static soft-string hook loads (pick-up, slack-off, rotating) of a scenario's model.
+    Static {
+        /// Scenario TOML file.
+        scenario: PathBuf,
+    },
+    /// Benchmark: the paper's 60 s trip-out case at Δt = 2e-4 s, Δs = 9 m.
+    Bench {
+        /// Simulated time [s].
+        #[arg(long, default_value_t = 60.0)]
+        duration: f64,
+    },
+}
+
+fn main() -> ExitCode {
+    let result = match Cli::parse().command {
+        Command::Run { scenario, out } => run(&scenario, &out),
+        Command::Static { scenario } => print_static(&scenario),
+        Command::Bench { duration } => bench(duration),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("dtd: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+type CliResult = Result<(), Box<dyn std::error::Error>>;
+
+fn run(path: &Path, out: &Path) -> CliResult {
+    let file = ScenarioFile::load(path)?;
+    let name = &file.scenario.name;
+    eprintln!(
+        "dtd: running `{name}` ({} s simulated)",
+        file.scenario.duration
+    );
+    let started = Instant::now();
+    let (series, sim) = file.run(|fraction| {
+        eprintln!(
+            "dtd: {:>3.0}% ({:.1} s wall)",
+            fraction * 100.0,
+            started.elapsed().as_secs_f64()
+        );
+    })?;
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    write_series(&out.join("timeseries.csv"), &series)?;
+    let profile = sim.profile();
+    write_profile(&out.join("profile.csv"), &profile)?;
+    plot::hook_load(&out.join("hook_load.png"), name, &series)?;
+    plot::profile(
+        &out.join("profile.png"),
+        &format!("{name}: end of run"),
+        &profile,
+    )?;
+    let last = series.last().expect("at least the initial sample");
+    eprintln!(
+        "dtd: done in {:.2} s; hook load {:.1} kN at start, {:.1} kN at the end; results in {}",
+        started.elapsed().as_secs_f64(),
+        series[0].hook_load / 1e3,
+        last.hook_load / 1e3,
+        out.display()
+    );
+    Ok(())
+}
+
+fn write_series(path: &Path, series: &[Outputs]) -> CliResult {
+    let mut w = csv::Writer::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    for o in series {
+        w.serialize(o)?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+fn write_profile(path: &Path, p: &dynamic_torque_drag::Profile) -> CliResult {
+    let mut w = csv::Writer::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    w.write_record([
+        "md",
+        "displacement",
+        "velocity",
+        "effective_force",
+        "contact_force",
+        "friction_state",
+        "friction_force",
+    ])?;
+    for i in 0..p.md.len() {
+        w.write_record(&[
+            p.md[i].to_string(),
+            p.displacement[i].to_string(),
+            p.velocity[i].to_string(),
+            p.effective_force[i].to_string(),
+            p.contact_force[i].to_string(),
+            p.friction[i].code().to_string(),
+            p.friction_force[i].to_string(),
+        ])?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+fn print_static(path: &Path) -> CliResult {
+    let file = ScenarioFile::load(path)?;
+    let model = &file.scenario.model;
+    let mesh = model.mesh(&file.base)?;
+    let wob = file.scenario.wob.mean;
+    println!(
+        "static soft string, mu_d = {}, WOB = {:.1} kN:",
+        model.friction.mu_dynamic,
+        wob / 1e3
+    );
+    for (label, mode) in [
+        ("pick-up", StaticMode::PickUp),
+        ("slack-off", StaticMode::SlackOff),
+        ("rotating", StaticMode::Rotating),
+    ] {
+        let load = static_hook_load(&mesh, mode, model.friction.mu_dynamic, wob);
+        println!("  {label:<10} {:>10.2} kN", load / 1e3);
+    }
+    Ok(())
+}
+
+/// The paper's trip-out case with `model`, timed.
+fn bench_case(
+    model: FrictionModel,
+    duration: f64,
+) -> Result<(f64, Simulation), Box<dyn std::error::Error>> {
+    let mut config = ModelConfig::default();
+    config.friction.model = model;
+    let file = ScenarioFile {
+        scenario: Scenario {
+            name: "bench".into(),
+            duration,
+            output_step: 0.01,
+            model: config,
+            hook: HookProfile::Trapezoidal {
+                distance: -10.0,
+                start: 5.0,
+                duration: 20.0f64.min(duration / 2.0),
+                ramp_time: 2.0f64.min(duration / 8.0),
+            },
+            wob: WobProfile::default(),
+        },
+        base: PathBuf::from("."),
+    };
+    let started = Instant::now();
+    let (_, sim) = file.run(|_| {})?;
+    Ok((started.elapsed().as_secs_f64(), sim))
+}
+
+fn bench(duration: f64) -> CliResult {
+    if !(duration.is_finite() && duration > 0.0) {
+        return Err(format!("--duration {duration}: must be a number > 0").into());
+    }
+    println!(
+        "benchmark: paper trip-out case, {duration} s simulated, dt = 2e-4 s, ds = 9 m, one core"
+    );
+    for (label, model) in [
+        (
+            "elastic_karnopp (the product)",
+            FrictionModel::ElasticKarnopp,
+        ),
+        (
+            "elastic_constant (baseline: no stick test)",
+            FrictionModel::ElasticConstant,
+        ),
+    ] {
+        let (wall, sim) = bench_case(model, duration)?;
+        let steps = (duration / sim.time_step()).ceil();
+        let nodes = sim.mesh().segments() as f64;
+        println!(
+            "  {label:<44} wall {wall:>7.3} s  real-time factor {:>7.1}x  {:>6.1} M node-updates/s  ({} nodes, {} steps)",
+            duration / wall,
+            steps * nodes / wall / 1e6,
+            nodes as usize + 1,
+            steps as usize
+        );
+    }
+    println!(
+        "  paper's own code (reported)                  wall  ~60 s for 60 s: real-time factor ~1x"
+    );
+    Ok(())
+}

@@ -1,0 +1,314 @@
+//! Scenarios: a model plus hook and WOB profiles over time, read from TOML files, and the
+//! runner that drives a [`Simulation`] with them exactly as an FMI master would.
+//!
+//! Hook profiles (Fig. 5), with τ = t − start, D = distance (+ down, so a trip out has
+//! D < 0) and T = duration:
+//! - `trapezoidal`: constant acceleration a = v_max/t_a for t_a = `ramp_time`, cruise at
+//!   v_max = D/(T − t_a), constant deceleration for the last t_a.
+//! - `parabolic`: parabolic velocity v = 6 D/T · x(1 − x), x = τ/T (displacement
+//!   D(3x² − 2x³), acceleration linear from 6D/T² to −6D/T²).
+//! - `constant_rop`: u = rop · τ (sliding drilling), from `start`.
+//! - `still`: the hook does not move.
+//!
+//! WOB: `mean + amplitude · sin(2π · frequency · t)` [N], clipped at 0.
+//!
+//! The runner samples the hook profile at every output point and hands the step's
+//! start value and slope to [`Simulation::advance`], i.e. the inputs are linearly
+//! interpolated between output points — what fmpy does with `set_input_derivatives`.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::config::ModelConfig;
+use crate::error::{Error, Result, require_non_negative, require_positive};
+use crate::solver::{Outputs, Simulation, StepInput};
+
+/// Hook motion over time.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "profile", rename_all = "snake_case", deny_unknown_fields)]
+pub enum HookProfile {
+    /// No motion.
+    Still,
+    /// Accelerate, cruise, decelerate.
+    Trapezoidal {
+        /// Total travel [m, + down].
+        distance: f64,
+        /// Start time [s].
+        start: f64,
+        /// Duration of the motion [s].
+        duration: f64,
+        /// Time spent accelerating (and decelerating) [s].
+        ramp_time: f64,
+    },
+    /// Parabolic velocity.
+    Parabolic {
+        /// Total travel [m, + down].
+        distance: f64,
+        /// Start time [s].
+        start: f64,
+        /// Duration of the motion [s].
+        duration: f64,
+    },
+    /// Constant rate of penetration.
+    ConstantRop {
+        /// Hook speed [m/s, + down].
+        rop: f64,
+        /// Start time [s].
+        #[serde(default)]
+        start: f64,
+    },
+}
+
+impl HookProfile {
+    /// Checks the numbers.
+    pub fn validate(&self) -> Result<()> {
+        match *self {
+            HookProfile::Still => Ok(()),
+            HookProfile::Trapezoidal {
+                distance,
+                start,
+                duration,
+                ramp_time,
+            } => {
+                finite("hook.distance", distance)?;
+                require_non_negative("hook.start", start)?;
+                require_positive("hook.duration", duration)?;
+                require_positive("hook.ramp_time", ramp_time)?;
+                if 2.0 * ramp_time > duration {
+                    return Err(Error::param(
+                        "hook.ramp_time",
+                        ramp_time,
+                        "must be at most half of hook.duration",
+                    ));
+                }
+                Ok(())
+            }
+            HookProfile::Parabolic {
+                distance,
+                start,
+                duration,
+            } => {
+                finite("hook.distance", distance)?;
+                require_non_negative("hook.start", start)?;
+                require_positive("hook.duration", duration)
+            }
+            HookProfile::ConstantRop { rop, start } => {
+                finite("hook.rop", rop)?;
+                require_non_negative("hook.start", start)
+            }
+        }
+    }
+
+    /// Displacement, velocity and acceleration at time `t`.
+    pub fn kinematics(&self, t: f64) -> (f64, f64, f64) {
+        match *self {
+            HookProfile::Still => (0.0, 0.0, 0.0),
+            HookProfile::Trapezoidal {
+                distance,
+                start,
+                duration,
+                ramp_time,
+            } => {
+                let tau = (t - start).clamp(0.0, duration);
+                let v_max = distance / (duration - ramp_time);
+                let a = v_max / ramp_time;
+                let inside = t > start && t < start + duration;
+                if tau < ramp_time {
+                    (0.5 * a * tau * tau, a * tau, if inside { a } else { 0.0 })
+                } else if tau <= duration - ramp_time {
+                    (
+                        0.5 * a * ramp_time * ramp_time + v_max * (tau - ramp_time),
+                        v_max,
+                        0.0,
+                    )
+                } else {
+                    let left = duration - tau;
+                    (
+                        distance - 0.5 * a * left * left,
+                        a * left,
+                        if inside { -a } else { 0.0 },
+                    )
+                }
+            }
+            HookProfile::Parabolic {
+                distance,
+                start,
+                duration,
+            } => {
+                let x = ((t - start) / duration).clamp(0.0, 1.0);
+                let inside = x > 0.0 && x < 1.0;
+                (
+                    distance * x * x * (3.0 - 2.0 * x),
+                    6.0 * distance / duration * x * (1.0 - x),
+                    if inside {
+                        6.0 * distance / (duration * duration) * (1.0 - 2.0 * x)
+                    } else {
+                        0.0
+                    },
+                )
+            }
+            HookProfile::ConstantRop { rop, start } => {
+                let tau = (t - start).max(0.0);
+                (rop * tau, if t >= start { rop } else { 0.0 }, 0.0)
+            }
+        }
+    }
+}
+
+/// Weight on bit over time.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct WobProfile {
+    /// Mean WOB [N].
+    pub mean: f64,
+    /// Amplitude of the oscillation [N].
+    pub amplitude: f64,
+    /// Frequency of the oscillation [Hz].
+    pub frequency: f64,
+}
+
+impl WobProfile {
+    /// WOB at time `t` [N].
+    pub fn at(&self, t: f64) -> f64 {
+        (self.mean + self.amplitude * (2.0 * std::f64::consts::PI * self.frequency * t).sin())
+            .max(0.0)
+    }
+
+    /// Checks the numbers.
+    pub fn validate(&self) -> Result<()> {
+        require_non_negative("wob.mean", self.mean)?;
+        require_non_negative("wob.amplitude", self.amplitude)?;
+        require_non_negative("wob.frequency", self.frequency)
+    }
+}
+
+/// A complete case: model, inputs, duration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Title for plots and logs.
+    pub name: String,
+    /// Simulated time [s].
+    pub duration: f64,
+    /// Output (communication) interval [s].
+    #[serde(default = "default_output_step")]
+    pub output_step: f64,
+    /// The model.
+    #[serde(default)]
+    pub model: ModelConfig,
+    /// Hook motion.
+    pub hook: HookProfile,
+    /// Weight on bit.
+    #[serde(default)]
+    pub wob: WobProfile,
+}
+
+fn default_output_step() -> f64 {
+    0.01
+}
+
+fn finite(name: &str, value: f64) -> Result<()> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::param(name, value, "must be finite"))
+    }
+}
+
+/// A loaded scenario and the folder its relative file names resolve against.
+#[derive(Debug, Clone)]
+pub struct ScenarioFile {
+    /// The scenario.
+    pub scenario: Scenario,
+    /// Folder of the file.
+    pub base: PathBuf,
+}
+
+impl ScenarioFile {
+    /// Reads and validates a TOML scenario; errors name the file, line and field.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::file(path, None, format!("cannot read scenario: {e}")))?;
+        let scenario: Scenario = toml::from_str(&text).map_err(|e| {
+            let line = e.span().map(|span| line_of(&text, span.start));
+            let context = line
+                .and_then(|l| text.lines().nth(l as usize - 1))
+                .map(|l| format!(" (at `{}`)", l.trim()))
+                .unwrap_or_default();
+            Error::file(path, line, format!("{}{context}", e.message().trim()))
+        })?;
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let file = ScenarioFile { scenario, base };
+        file.validate().map_err(|e| {
+            let line = match &e {
+                Error::InvalidParameter { name, .. } => field_line(&text, name),
+                Error::TimeStepAboveCfl { .. } => field_line(&text, "max_time_step"),
+                _ => None,
+            };
+            match e {
+                Error::File { .. } => e,
+                other => Error::file(path, line, other.to_string()),
+            }
+        })?;
+        Ok(file)
+    }
+
+    fn validate(&self) -> Result<()> {
+        let s = &self.scenario;
+        require_positive("duration", s.duration)?;
+        require_positive("output_step", s.output_step)?;
+        s.hook.validate()?;
+        s.wob.validate()?;
+        self.scenario
+            .model
+            .build(&self.base, s.wob.at(0.0))
+            .map(|_| ())
+    }
+
+    /// Runs the scenario, calling `progress(fraction)` now and then; returns the outputs
+    /// at t = 0 and every output step, and the final simulation.
+    pub fn run(&self, mut progress: impl FnMut(f64)) -> Result<(Vec<Outputs>, Simulation)> {
+        let s = &self.scenario;
+        let mut sim = s.model.build(&self.base, s.wob.at(0.0))?;
+        let steps = (s.duration / s.output_step).round().max(1.0) as usize;
+        let h = s.duration / steps as f64;
+        let mut series = Vec::with_capacity(steps + 1);
+        series.push(*sim.outputs());
+        for k in 0..steps {
+            let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
+            let (u0, u1) = (s.hook.kinematics(t0).0, s.hook.kinematics(t1).0);
+            let (w0, w1) = (s.wob.at(t0), s.wob.at(t1));
+            let input = StepInput {
+                hook_displacement: u0,
+                hook_velocity: (u1 - u0) / h,
+                hook_acceleration: None,
+                wob: w0,
+                wob_rate: (w1 - w0) / h,
+            };
+            sim.advance(h, &input)?;
+            series.push(*sim.outputs());
+            if (k + 1) % (steps / 10).max(1) == 0 {
+                progress((k + 1) as f64 / steps as f64);
+            }
+        }
+        Ok((series, sim))
+    }
+}
+
+/// 1-based line of byte offset `offset` in `text`.
+fn line_of(text: &str, offset: usize) -> u64 {
+    text[..offset.min(text.len())].matches('\n').count() as u64 + 1
+}
+
+/// Line where the last component of a dotted parameter name is assigned, if any.
+fn field_line(text: &str, name: &str) -> Option<u64> {
+    let key = name.rsplit(['.', ' ']).next()?;
+    text.lines()
+        .position(|l| {
+            l.trim_start()
+                .strip_prefix(key)
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        })
+        .map(|i| i as u64 + 1)
+}
