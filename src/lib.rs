@@ -10,6 +10,7 @@ pub mod config;
 pub mod drillstring;
 pub mod error;
 pub mod fluid;
+pub mod fmi2;
 pub mod friction;
 pub mod mesh;
 pub mod models;

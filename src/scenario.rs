@@ -14,7 +14,9 @@
 //!
 //! The runner samples the hook profile at every output point and hands the step's
 //! start value and slope to [`Simulation::advance`], i.e. the inputs are linearly
-//! interpolated between output points — what fmpy does with `set_input_derivatives`.
+//! interpolated between output points — what an FMI master does that sets input
+//! derivatives. With `input_interpolation = "hold"` the inputs are held over each step
+//! instead, as a master without input derivatives (fmpy's `simulate_fmu` default) does.
 
 use std::path::{Path, PathBuf};
 
@@ -202,6 +204,20 @@ pub struct Scenario {
     /// Weight on bit.
     #[serde(default)]
     pub wob: WobProfile,
+    /// How inputs vary within an output step.
+    #[serde(default)]
+    pub input_interpolation: Interpolation,
+}
+
+/// Inputs within a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Interpolation {
+    /// Linear between output points (value and slope).
+    #[default]
+    Linear,
+    /// Held at the step's start value.
+    Hold,
 }
 
 fn default_output_step() -> f64 {
@@ -279,12 +295,16 @@ impl ScenarioFile {
             let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
             let (u0, u1) = (s.hook.kinematics(t0).0, s.hook.kinematics(t1).0);
             let (w0, w1) = (s.wob.at(t0), s.wob.at(t1));
+            let slope = match s.input_interpolation {
+                Interpolation::Linear => 1.0 / h,
+                Interpolation::Hold => 0.0,
+            };
             let input = StepInput {
                 hook_displacement: u0,
-                hook_velocity: (u1 - u0) / h,
+                hook_velocity: (u1 - u0) * slope,
                 hook_acceleration: None,
                 wob: w0,
-                wob_rate: (w1 - w0) / h,
+                wob_rate: (w1 - w0) * slope,
             };
             sim.advance(h, &input)?;
             series.push(*sim.outputs());

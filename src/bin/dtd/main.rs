@@ -175,6 +175,7 @@ fn bench_case(
                 ramp_time: 2.0f64.min(duration / 8.0),
             },
             wob: WobProfile::default(),
+            input_interpolation: Default::default(),
         },
         base: PathBuf::from("."),
     };

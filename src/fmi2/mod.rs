@@ -1,0 +1,731 @@
+//! The FMI 2.0 Co-Simulation interface: the only unsafe code of the project.
+//!
+//! Each `extern "C"` function turns pointers into safe values, calls [`Instance`] inside
+//! `catch_unwind` (no panic crosses the C boundary) and maps the result to an
+//! `fmi2Status`; every refusal is logged as `"fmi2X: ..."` through the importer's logger.
+//! Nothing global: an instance is a heap object owned by the importer, usable from any
+//! thread, and the memory-management callbacks are never called.
+#![allow(non_camel_case_types, non_snake_case, clippy::missing_safety_doc)]
+
+pub mod instance;
+pub mod model_description;
+pub mod variables;
+
+use std::ffi::{CStr, CString, c_char, c_int, c_uint, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::PathBuf;
+
+use instance::{Instance, Refusal, Snapshot, Status};
+
+/// fmi2Component.
+pub type fmi2Component = *mut c_void;
+/// fmi2ComponentEnvironment.
+pub type fmi2ComponentEnvironment = *mut c_void;
+/// fmi2FMUstate.
+pub type fmi2FMUstate = *mut c_void;
+/// fmi2ValueReference.
+pub type fmi2ValueReference = c_uint;
+/// fmi2Real.
+pub type fmi2Real = f64;
+/// fmi2Integer.
+pub type fmi2Integer = c_int;
+/// fmi2Boolean.
+pub type fmi2Boolean = c_int;
+/// fmi2String.
+pub type fmi2String = *const c_char;
+/// fmi2Byte.
+pub type fmi2Byte = c_char;
+/// fmi2Status.
+pub type fmi2Status = c_int;
+/// fmi2Type (0 Model Exchange, 1 Co-Simulation).
+pub type fmi2Type = c_int;
+/// fmi2StatusKind.
+pub type fmi2StatusKind = c_int;
+
+const FMI2_COSIMULATION: fmi2Type = 1;
+const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
+const ERROR: fmi2Status = Status::Error as fmi2Status;
+
+/// fmi2CallbackLogger (C-variadic).
+pub type fmi2CallbackLogger = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
+
+/// fmi2CallbackFunctions.
+#[repr(C)]
+pub struct fmi2CallbackFunctions {
+    /// Logger.
+    pub logger: Option<fmi2CallbackLogger>,
+    /// Never called (canNotUseMemoryManagementFunctions).
+    pub allocateMemory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    /// Never called.
+    pub freeMemory: Option<unsafe extern "C" fn(*mut c_void)>,
+    /// Never called (no asynchronous steps).
+    pub stepFinished: Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>,
+    /// Handed back to the logger.
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
+
+static TYPES_PLATFORM: &CStr = c"default";
+static VERSION: &CStr = c"2.0";
+
+/// Turns a resource-location URI into a folder (`file:///x`, `file:////x`, `file:///x/`,
+/// percent-encoded characters, or a bare path).
+pub fn resource_folder(location: &str) -> Option<PathBuf> {
+    let location = location.trim();
+    if location.is_empty() {
+        return None;
+    }
+    match url::Url::parse(location) {
+        Ok(url) if url.scheme() == "file" => {
+            let mut path = url.to_file_path().ok()?;
+            // `file:////dir` parses to `//dir`: a doubled root is still the root.
+            let text = path.to_string_lossy().into_owned();
+            if text.starts_with("//") {
+                path = PathBuf::from(format!("/{}", text.trim_start_matches('/')));
+            }
+            Some(path)
+        }
+        Ok(_) => None,
+        Err(_) => Some(PathBuf::from(location)),
+    }
+}
+
+unsafe fn c_str(s: fmi2String) -> Option<String> {
+    if s.is_null() {
+        None
+    } else {
+        // SAFETY: the importer passes a NUL-terminated string.
+        Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
+    }
+}
+
+/// Logger built from the importer's callbacks; the message goes through "%s".
+fn log_sink(functions: *const fmi2CallbackFunctions, name: &str) -> instance::LogSink {
+    // SAFETY: the importer keeps the callback struct alive for the instance's lifetime
+    // (FMI 2.0 §2.1.5); a NULL struct or logger means no logging.
+    let (logger, env) = match unsafe { functions.as_ref() } {
+        Some(f) => (f.logger, f.componentEnvironment as usize),
+        None => (None, 0),
+    };
+    let name = CString::new(name.replace('\0', "")).unwrap_or_default();
+    Box::new(move |status, category, message| {
+        if let Some(logger) = logger {
+            let category = CString::new(category.replace('\0', "")).unwrap_or_default();
+            let message = CString::new(message.replace('\0', "")).unwrap_or_default();
+            // SAFETY: a valid logger function from the importer.
+            unsafe {
+                logger(
+                    env as *mut c_void,
+                    name.as_ptr(),
+                    status as fmi2Status,
+                    category.as_ptr(),
+                    c"%s".as_ptr(),
+                    message.as_ptr(),
+                )
+            }
+        }
+    })
+}
+
+/// Runs `f` on the instance behind `c`, catching panics and logging refusals as `fmi2X: ...`.
+fn with_instance(
+    c: fmi2Component,
+    func: &str,
+    f: impl FnOnce(&mut Instance) -> Result<Status, Refusal>,
+) -> fmi2Status {
+    // SAFETY: `c` is NULL or a pointer returned by fmi2Instantiate and not yet freed.
+    let Some(instance) = (unsafe { (c as *mut Instance).as_mut() }) else {
+        return ERROR;
+    };
+    match catch_unwind(AssertUnwindSafe(|| f(instance))) {
+        Ok(Ok(status)) => status as fmi2Status,
+        Ok(Err((status, message))) => {
+            let category = if status == Status::Warning {
+                "logStatusWarning"
+            } else {
+                "logStatusError"
+            };
+            instance.log(status, category, &format!("{func}: {message}"));
+            status as fmi2Status
+        }
+        Err(_) => {
+            instance.fail();
+            instance.log(
+                Status::Error,
+                "logStatusError",
+                &format!(
+                    "{func}: internal error (panic); the instance is unusable, free or reset it"
+                ),
+            );
+            ERROR
+        }
+    }
+}
+
+fn null_refusal(what: &str) -> Refusal {
+    (Status::Error, format!("{what} is NULL"))
+}
+
+/// Slice from a C array; NULL is allowed only for an empty array.
+unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], Refusal> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        Err(null_refusal(what))
+    } else {
+        // SAFETY: the importer passes `n` valid elements.
+        Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Refusal> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        Err(null_refusal(what))
+    } else {
+        // SAFETY: the importer passes room for `n` elements.
+        Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
+    }
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(|| {
+        // SAFETY: NUL-terminated strings from the importer, or NULL.
+        let (name, guid, location) = unsafe {
+            (
+                c_str(instanceName),
+                c_str(fmuGUID),
+                c_str(fmuResourceLocation),
+            )
+        };
+        let name = name.unwrap_or_default();
+        let log = log_sink(functions, &name);
+        let refuse = |message: String| {
+            log(
+                Status::Error,
+                "logStatusError",
+                &format!("fmi2Instantiate: {message}"),
+            );
+            std::ptr::null_mut()
+        };
+        if fmuType != FMI2_COSIMULATION {
+            return refuse(format!(
+                "fmuType {fmuType}: this FMU supports Co-Simulation (1) only"
+            ));
+        }
+        if guid.as_deref() != Some(model_description::GUID) {
+            return refuse(format!(
+                "GUID {guid:?} does not match this FMU's {}: the modelDescription.xml belongs to another build",
+                model_description::GUID
+            ));
+        }
+        let resources = location.as_deref().and_then(resource_folder);
+        Box::into_raw(Box::new(Instance::new(resources, log, loggingOn != 0))) as fmi2Component
+    });
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if !c.is_null() {
+        // SAFETY: created by Box::into_raw in fmi2Instantiate, freed once.
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            drop(unsafe { Box::from_raw(c as *mut Instance) })
+        }));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    _nCategories: usize,
+    _categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetDebugLogging", |i| {
+        i.logging_on = loggingOn != 0;
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _toleranceDefined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    startTime: fmi2Real,
+    _stopTimeDefined: fmi2Boolean,
+    _stopTime: fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetupExperiment", |i| {
+        i.setup_experiment(startTime).map(|_| Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2EnterInitializationMode", |i| {
+        i.enter_initialization_mode().map(|_| Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2ExitInitializationMode", |i| {
+        i.exit_initialization_mode().map(|_| Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2Terminate", |i| i.terminate().map(|_| Status::Ok))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2Reset", |i| i.reset().map(|_| Status::Ok))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetReal", |i| {
+        // SAFETY: arrays of `n` elements from the importer.
+        let (vr, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "value")?) };
+        i.get_real(vr, out)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetInteger", |i| {
+        // SAFETY: arrays of `n` elements from the importer.
+        let (vr, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "value")?) };
+        i.get_integer(vr, out)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetBoolean", |i| {
+        // SAFETY: arrays of `n` elements from the importer.
+        let (vr, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "value")?) };
+        let mut values = vec![false; n];
+        let status = i.get_boolean(vr, &mut values)?;
+        for (o, v) in out.iter_mut().zip(values) {
+            *o = v as fmi2Boolean;
+        }
+        Ok(status)
+    })
+}
+
+/// Strings handed out by fmi2GetString live in the instance's buffer until the next call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetString", |i| {
+        // SAFETY: arrays of `n` elements from the importer.
+        let (vr, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(value, n, "value")?) };
+        let mut values = vec![String::new(); n];
+        let status = i.get_string(vr, &mut values)?;
+        let buffer = i.string_buffer();
+        buffer.clear();
+        buffer.extend(
+            values
+                .into_iter()
+                .map(|s| CString::new(s.replace('\0', "")).unwrap_or_default()),
+        );
+        for (o, s) in out.iter_mut().zip(buffer.iter()) {
+            *o = s.as_ptr();
+        }
+        Ok(status)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetReal", |i| {
+        // SAFETY: arrays of `n` elements from the importer.
+        let (vr, values) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "value")?) };
+        i.set_real(vr, values)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetInteger", |i| {
+        // SAFETY: arrays of `n` elements from the importer.
+        let (vr, values) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "value")?) };
+        i.set_integer(vr, values)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetBoolean", |i| {
+        // SAFETY: arrays of `n` elements from the importer.
+        let (vr, values) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "value")?) };
+        let values: Vec<bool> = values.iter().map(|v| *v != 0).collect();
+        i.set_boolean(vr, &values)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetString", |i| {
+        // SAFETY: arrays of `n` elements from the importer, each a C string.
+        let (vr, values) = unsafe { (slice(vr, n, "vr")?, slice(value, n, "value")?) };
+        let mut strings = Vec::with_capacity(n);
+        for s in values {
+            // SAFETY: NUL-terminated strings from the importer.
+            strings.push(unsafe { c_str(*s) }.ok_or_else(|| null_refusal("a string value"))?);
+        }
+        i.set_string(vr, &strings)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance(c, "fmi2GetFMUstate", |i| {
+        if state.is_null() {
+            return Err(null_refusal("FMUstate"));
+        }
+        let snapshot = i.snapshot()?;
+        // SAFETY: `state` points to a slot the importer owns; a non-NULL value in it is a
+        // snapshot of ours that may be overwritten in place (FMI 2.0 §2.1.8).
+        unsafe {
+            match ((*state) as *mut Snapshot).as_mut() {
+                Some(existing) => *existing = snapshot,
+                None => *state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate,
+            }
+        }
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with_instance(c, "fmi2SetFMUstate", |i| {
+        // SAFETY: a snapshot created by fmi2GetFMUstate or fmi2DeSerializeFMUstate.
+        let snapshot = unsafe { (state as *const Snapshot).as_ref() }
+            .ok_or_else(|| null_refusal("FMUstate"))?;
+        i.restore(snapshot).map(|_| Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, "fmi2FreeFMUstate", |_| {
+        if !state.is_null() {
+            // SAFETY: a snapshot of ours (or NULL); the slot is cleared after freeing.
+            unsafe {
+                if !(*state).is_null() {
+                    drop(Box::from_raw((*state) as *mut Snapshot));
+                    *state = std::ptr::null_mut();
+                }
+            }
+        }
+        Ok(Status::Ok)
+    })
+}
+
+fn serialize(snapshot: &Snapshot) -> Result<Vec<u8>, Refusal> {
+    serde_json::to_vec(snapshot)
+        .map_err(|e| (Status::Error, format!("cannot serialize the state: {e}")))
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    with_instance(c, "fmi2SerializedFMUstateSize", |_| {
+        // SAFETY: a snapshot of ours, and a slot for the size.
+        let snapshot = unsafe { (state as *const Snapshot).as_ref() }
+            .ok_or_else(|| null_refusal("FMUstate"))?;
+        let size = unsafe { size.as_mut() }.ok_or_else(|| null_refusal("size"))?;
+        *size = serialize(snapshot)?.len();
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    with_instance(c, "fmi2SerializeFMUstate", |_| {
+        // SAFETY: a snapshot of ours, and a buffer of `size` bytes.
+        let snapshot = unsafe { (state as *const Snapshot).as_ref() }
+            .ok_or_else(|| null_refusal("FMUstate"))?;
+        let data = serialize(snapshot)?;
+        if data.len() > size {
+            return Err((
+                Status::Error,
+                format!("buffer of {size} bytes is too small: {} needed", data.len()),
+            ));
+        }
+        let out = unsafe { slice_mut(bytes as *mut u8, data.len(), "serializedState")? };
+        out.copy_from_slice(&data);
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance(c, "fmi2DeSerializeFMUstate", |_| {
+        // SAFETY: `size` bytes from the importer, and a slot for the new state.
+        let data = unsafe { slice(bytes as *const u8, size, "serializedState")? };
+        let slot = unsafe { state.as_mut() }.ok_or_else(|| null_refusal("FMUstate"))?;
+        let snapshot: Snapshot = serde_json::from_slice(data).map_err(|e| {
+            (
+                Status::Error,
+                format!("not a serialized state of this FMU: {e}"),
+            )
+        })?;
+        *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetDirectionalDerivative", |_| {
+        Err((
+            Status::Error,
+            "not supported (providesDirectionalDerivative=false)".into(),
+        ))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetRealInputDerivatives", |i| {
+        // SAFETY: arrays of `n` elements from the importer.
+        let (vr, order, value) = unsafe {
+            (
+                slice(vr, n, "vr")?,
+                slice(order, n, "order")?,
+                slice(value, n, "value")?,
+            )
+        };
+        i.set_input_derivatives(vr, order, value)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetRealOutputDerivatives", |_| {
+        Err((
+            Status::Error,
+            "not supported (maxOutputDerivativeOrder=0)".into(),
+        ))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2DoStep", |i| {
+        i.do_step(currentCommunicationPoint, communicationStepSize)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2CancelStep", |_| {
+        Err((
+            Status::Error,
+            "no step is pending: fmi2DoStep always completes synchronously".into(),
+        ))
+    })
+}
+
+/// Shared body of the status queries this FMU cannot answer (it never runs asynchronously).
+fn no_status(c: fmi2Component, func: &str) -> fmi2Status {
+    with_instance(c, func, |i| {
+        i.check(instance::Call::GetStatus)?;
+        Err((
+            Status::Discard,
+            "this status is not provided (steps never run asynchronously)".into(),
+        ))
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
+    no_status(c, "fmi2GetStatus")
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    if s != FMI2_LAST_SUCCESSFUL_TIME {
+        return no_status(c, "fmi2GetRealStatus");
+    }
+    with_instance(c, "fmi2GetRealStatus", |i| {
+        // SAFETY: a slot for one value.
+        let slot = unsafe { value.as_mut() }.ok_or_else(|| null_refusal("value"))?;
+        *slot = i.last_successful_time()?;
+        Ok(Status::Ok)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    no_status(c, "fmi2GetIntegerStatus")
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2Boolean,
+) -> fmi2Status {
+    no_status(c, "fmi2GetBooleanStatus")
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    _s: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    no_status(c, "fmi2GetStringStatus")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::resource_folder;
+    use std::path::PathBuf;
+
+    #[test]
+    fn resource_locations_in_every_spelling_give_the_same_folder() {
+        let expected = PathBuf::from("/tmp/my fmu/resources");
+        for uri in [
+            "file:///tmp/my%20fmu/resources",
+            "file:////tmp/my%20fmu/resources",
+            "file:///tmp/my%20fmu/resources/",
+            "file://localhost/tmp/my%20fmu/resources",
+            "/tmp/my fmu/resources",
+        ] {
+            let got = resource_folder(uri).unwrap();
+            assert_eq!(
+                got.components().collect::<Vec<_>>(),
+                expected.components().collect::<Vec<_>>(),
+                "{uri}"
+            );
+        }
+        assert_eq!(resource_folder(""), None);
+    }
+}

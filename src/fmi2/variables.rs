@@ -1,0 +1,498 @@
+//! The FMU's variables, declared once: name, value reference, causality, variability,
+//! unit, description, and how to read and write each. `modelDescription.xml` and the
+//! get/set dispatch are both generated from these tables, so they cannot drift.
+
+use std::path::PathBuf;
+
+use crate::config::ModelConfig;
+use crate::friction::{FrictionModel, InitialFriction};
+use crate::solver::Outputs;
+
+/// Everything an importer can read or write.
+#[derive(Debug, Clone, Default)]
+pub struct Values {
+    /// Parameters (the model).
+    pub config: ModelConfig,
+    /// Hook displacement input [m].
+    pub hook_displacement: f64,
+    /// WOB input [N].
+    pub wob: f64,
+    /// Outputs at the current time.
+    pub outputs: Outputs,
+}
+
+/// Causality of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Fixed parameter, set before the end of initialization.
+    Parameter,
+    /// Continuous input.
+    Input,
+    /// Output.
+    Output,
+}
+
+impl Causality {
+    /// XML spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
+/// Setter of a variable: refuses bad values with the allowed range.
+pub type Setter<T> = fn(&mut Values, T) -> Result<(), String>;
+
+/// A variable of type `T` (Real f64, Integer/Enumeration i32, Boolean bool, String).
+pub struct Variable<T: 'static> {
+    /// Name (what users' scripts use).
+    pub name: &'static str,
+    /// Value reference (unique per type).
+    pub vr: u32,
+    /// Causality.
+    pub causality: Causality,
+    /// Unit (Real) or enumeration type name (Integer), or "".
+    pub unit: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// Reads the value.
+    pub get: fn(&Values) -> T,
+    /// Writes the value (None for outputs).
+    pub set: Option<Setter<T>>,
+}
+
+fn positive(name: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{name} = {v}: must be finite and > 0"))
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{name} = {v}: must be finite and >= 0"))
+    }
+}
+
+fn finite(name: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{name} = {v}: must be finite"))
+    }
+}
+
+macro_rules! real_param {
+    ($name:literal, $vr:expr, $unit:literal, $desc:literal, $check:ident, |$v:ident| $place:expr) => {
+        Variable {
+            name: $name,
+            vr: $vr,
+            causality: Causality::Parameter,
+            unit: $unit,
+            description: $desc,
+            get: |$v: &Values| $place,
+            set: Some(|$v: &mut Values, x: f64| {
+                $place = $check($name, x)?;
+                Ok(())
+            }),
+        }
+    };
+}
+
+macro_rules! real_output {
+    ($name:literal, $vr:expr, $unit:literal, $desc:literal, $field:ident) => {
+        Variable {
+            name: $name,
+            vr: $vr,
+            causality: Causality::Output,
+            unit: $unit,
+            description: $desc,
+            get: |v: &Values| v.outputs.$field,
+            set: None,
+        }
+    };
+}
+
+/// Real variables: inputs, outputs (hook_load first), parameters.
+pub static REALS: &[Variable<f64>] = &[
+    Variable {
+        name: "hook_displacement",
+        vr: 1,
+        causality: Causality::Input,
+        unit: "m",
+        description: "Hook displacement, positive down (into the hole), 0 at the start",
+        get: |v| v.hook_displacement,
+        set: Some(|v, x| {
+            v.hook_displacement = finite("hook_displacement", x)?;
+            Ok(())
+        }),
+    },
+    Variable {
+        name: "wob",
+        vr: 2,
+        causality: Causality::Input,
+        unit: "N",
+        description: "Weight on bit (0 = off bottom); the bit force is -wob",
+        get: |v| v.wob,
+        set: Some(|v, x| {
+            v.wob = non_negative("wob", x)?;
+            Ok(())
+        }),
+    },
+    real_output!(
+        "hook_load",
+        10,
+        "N",
+        "Hook load: real axial force the hook exerts on the string, upward positive",
+        hook_load
+    ),
+    real_output!(
+        "bit_displacement",
+        11,
+        "m",
+        "Bit displacement since the start, positive down",
+        bit_displacement
+    ),
+    real_output!(
+        "bit_velocity",
+        12,
+        "m/s",
+        "Bit velocity, positive down",
+        bit_velocity
+    ),
+    real_output!(
+        "stick_fraction",
+        13,
+        "1",
+        "Fraction of the string's free nodes that stick",
+        stick_fraction
+    ),
+    real_output!(
+        "min_effective_force",
+        14,
+        "N",
+        "Smallest effective axial force along the string (negative = compression)",
+        min_effective_force
+    ),
+    real_output!(
+        "max_effective_force",
+        15,
+        "N",
+        "Largest effective axial force along the string",
+        max_effective_force
+    ),
+    real_output!(
+        "string_stretch",
+        16,
+        "m",
+        "Change of the string's length since the start (bit minus hook displacement)",
+        string_stretch
+    ),
+    real_param!(
+        "mu_static",
+        100,
+        "1",
+        "Maximum sticking friction factor (Karnopp)",
+        non_negative,
+        |v| v.config.friction.mu_static
+    ),
+    real_param!(
+        "mu_dynamic",
+        101,
+        "1",
+        "Sliding friction factor",
+        non_negative,
+        |v| v.config.friction.mu_dynamic
+    ),
+    real_param!(
+        "karnopp_velocity",
+        102,
+        "m/s",
+        "Karnopp velocity band: |v| below it counts as at rest",
+        positive,
+        |v| v.config.friction.karnopp_velocity
+    ),
+    real_param!(
+        "kop_depth",
+        110,
+        "m",
+        "Kick-off depth (MD) of the built-in profile",
+        non_negative,
+        |v| v.config.well.kop_depth
+    ),
+    real_param!(
+        "build_radius",
+        111,
+        "m",
+        "Radius of the build section of the built-in profile",
+        positive,
+        |v| v.config.well.build_radius
+    ),
+    real_param!(
+        "final_inclination",
+        112,
+        "rad",
+        "Inclination after the build of the built-in profile",
+        non_negative,
+        |v| v.config.well.final_inclination
+    ),
+    real_param!(
+        "azimuth",
+        113,
+        "rad",
+        "Azimuth of the built-in profile",
+        finite,
+        |v| v.config.well.azimuth
+    ),
+    real_param!(
+        "total_depth",
+        114,
+        "m",
+        "Total depth (MD) of the built-in profile = bit depth",
+        positive,
+        |v| v.config.well.total_depth
+    ),
+    real_param!(
+        "pipe_od",
+        120,
+        "m",
+        "Pipe outer diameter (one-section string)",
+        positive,
+        |v| v.config.string.sections[0].od
+    ),
+    real_param!(
+        "pipe_id",
+        121,
+        "m",
+        "Pipe inner diameter (one-section string)",
+        non_negative,
+        |v| v.config.string.sections[0].id
+    ),
+    real_param!(
+        "pipe_linear_mass",
+        122,
+        "kg/m",
+        "Pipe mass per length in air, tool joints included",
+        positive,
+        |v| v.config.string.sections[0].linear_mass
+    ),
+    real_param!(
+        "young_modulus",
+        123,
+        "Pa",
+        "Young's modulus of the pipe",
+        positive,
+        |v| v.config.string.sections[0].young_modulus
+    ),
+    real_param!(
+        "poisson_ratio",
+        124,
+        "1",
+        "Poisson ratio of the pipe",
+        non_negative,
+        |v| v.config.string.sections[0].poisson_ratio
+    ),
+    real_param!(
+        "hole_diameter",
+        130,
+        "m",
+        "Hole diameter (annulus)",
+        positive,
+        |v| v.config.fluid.hole_diameter
+    ),
+    real_param!("mud_density", 131, "kg/m3", "Mud density", positive, |v| v
+        .config
+        .fluid
+        .mud_density),
+    real_param!(
+        "plastic_viscosity",
+        132,
+        "Pa.s",
+        "Bingham plastic viscosity PV",
+        positive,
+        |v| v.config.fluid.plastic_viscosity
+    ),
+    real_param!(
+        "yield_point",
+        133,
+        "Pa",
+        "Bingham yield point YP",
+        non_negative,
+        |v| v.config.fluid.yield_point
+    ),
+    real_param!(
+        "pump_rate",
+        134,
+        "m3/s",
+        "Pump rate (down the pipe, up the annulus)",
+        non_negative,
+        |v| v.config.fluid.pump_rate
+    ),
+    real_param!(
+        "annulus_back_pressure",
+        135,
+        "Pa",
+        "Annular pressure at surface (gauge)",
+        finite,
+        |v| v.config.fluid.annulus_back_pressure
+    ),
+    real_param!(
+        "pipe_drag_coefficient",
+        136,
+        "N.s/m2",
+        "Viscous mud drag on the moving pipe per length and velocity (0 = paper's model)",
+        non_negative,
+        |v| v.config.fluid.pipe_drag_coefficient
+    ),
+    real_param!(
+        "segment_length",
+        140,
+        "m",
+        "Largest segment length of the discretisation",
+        positive,
+        |v| v.config.numerics.segment_length
+    ),
+    real_param!(
+        "max_time_step",
+        141,
+        "s",
+        "Largest internal time step (at most the CFL limit segment_length / wave speed)",
+        positive,
+        |v| v.config.numerics.max_time_step
+    ),
+];
+
+/// Enumeration type of `friction_model`.
+pub const FRICTION_MODEL_ITEMS: &[(&str, &str)] = &[
+    ("static", "Static soft string (Johancsik)"),
+    ("rigid", "Rigid dynamic string (Miska)"),
+    (
+        "elastic_constant",
+        "Elastic string, constant friction direction",
+    ),
+    (
+        "elastic_karnopp",
+        "Elastic string, Karnopp friction (the paper's model)",
+    ),
+];
+
+/// Enumeration type of `initial_friction`.
+pub const INITIAL_FRICTION_ITEMS: &[(&str, &str)] = &[
+    ("none", "No friction at rest"),
+    ("pick_up", "Friction mobilised against upward motion"),
+    ("slack_off", "Friction mobilised against downward motion"),
+];
+
+const FRICTION_MODELS: [FrictionModel; 4] = [
+    FrictionModel::Static,
+    FrictionModel::Rigid,
+    FrictionModel::ElasticConstant,
+    FrictionModel::ElasticKarnopp,
+];
+const INITIAL_FRICTIONS: [InitialFriction; 3] = [
+    InitialFriction::None,
+    InitialFriction::PickUp,
+    InitialFriction::SlackOff,
+];
+
+fn item<T: Copy>(name: &str, items: &[T], x: i32) -> Result<T, String> {
+    usize::try_from(x - 1)
+        .ok()
+        .and_then(|i| items.get(i).copied())
+        .ok_or_else(|| format!("{name} = {x}: must be an item 1..={}", items.len()))
+}
+
+fn index_of<T: PartialEq>(items: &[T], x: T) -> i32 {
+    items.iter().position(|i| *i == x).expect("listed") as i32 + 1
+}
+
+/// Integer variables: the two enumerations (`unit` holds the enumeration type name).
+pub static INTEGERS: &[Variable<i32>] = &[
+    Variable {
+        name: "friction_model",
+        vr: 200,
+        causality: Causality::Parameter,
+        unit: "FrictionModel",
+        description: "Which model runs",
+        get: |v| index_of(&FRICTION_MODELS, v.config.friction.model),
+        set: Some(|v, x| {
+            v.config.friction.model = item("friction_model", &FRICTION_MODELS, x)?;
+            Ok(())
+        }),
+    },
+    Variable {
+        name: "initial_friction",
+        vr: 201,
+        causality: Causality::Parameter,
+        unit: "InitialFriction",
+        description: "Friction state of the string at rest at the start",
+        get: |v| index_of(&INITIAL_FRICTIONS, v.config.friction.initial),
+        set: Some(|v, x| {
+            v.config.friction.initial = item("initial_friction", &INITIAL_FRICTIONS, x)?;
+            Ok(())
+        }),
+    },
+];
+
+/// Boolean variables.
+pub static BOOLEANS: &[Variable<bool>] = &[Variable {
+    name: "fluid_enabled",
+    vr: 300,
+    causality: Causality::Parameter,
+    unit: "",
+    description: "String in mud (buoyancy, pressures); false = in air",
+    get: |v| v.config.fluid.enabled,
+    set: Some(|v, x| {
+        v.config.fluid.enabled = x;
+        Ok(())
+    }),
+}];
+
+fn optional_path(p: &Option<PathBuf>) -> String {
+    p.as_ref()
+        .map(|p| p.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+fn to_path(s: String) -> Option<PathBuf> {
+    (!s.is_empty()).then(|| PathBuf::from(s))
+}
+
+/// String variables.
+pub static STRINGS: &[Variable<String>] = &[
+    Variable {
+        name: "survey_file",
+        vr: 400,
+        causality: Causality::Parameter,
+        unit: "",
+        description: "Survey CSV (md, inclination, azimuth in m, deg, deg); empty = the built-in profile; relative names resolve in resources/",
+        get: |v| optional_path(&v.config.well.survey_file),
+        set: Some(|v, x| {
+            v.config.well.survey_file = to_path(x);
+            Ok(())
+        }),
+    },
+    Variable {
+        name: "string_file",
+        vr: 401,
+        causality: Causality::Parameter,
+        unit: "",
+        description: "String-table CSV (sections bit first, SI units); empty = one section of the pipe_* parameters",
+        get: |v| optional_path(&v.config.string.string_file),
+        set: Some(|v, x| {
+            v.config.string.string_file = to_path(x);
+            Ok(())
+        }),
+    },
+];
+
+/// Finds a variable by value reference.
+pub fn find<T>(table: &'static [Variable<T>], vr: u32) -> Option<&'static Variable<T>> {
+    table.iter().find(|v| v.vr == vr)
+}

@@ -1,0 +1,307 @@
+"""The built FMU through fmpy, a real importer: validation, agreement with `dtd run`,
+several instances, reset, state rollback, and every misuse refused without a crash."""
+
+import math
+import shutil
+import subprocess
+import threading
+from ctypes import byref, c_uint32, c_double
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.logging import addLoggerProxy
+from fmpy.validation import validate_fmu
+
+ROOT = Path(__file__).resolve().parents[2]
+FMU = ROOT / "target" / "fmu" / "DynamicTorqueDrag.fmu"
+DTD = ROOT / "target" / "release" / "dtd"
+
+TRIP_OUT = """
+name = "trip out for the FMU comparison"
+duration = {duration}
+output_step = 0.01
+input_interpolation = "{interpolation}"
+[model.friction]
+initial = "pick_up"
+[hook]
+profile = "trapezoidal"
+distance = -5.0
+start = 1.0
+duration = 10.0
+ramp_time = 2.0
+"""
+
+
+@pytest.fixture(scope="session")
+def unzipped(tmp_path_factory):
+    assert FMU.exists(), "build the FMU first: cargo run --release -p fmu_build"
+    folder = extract(str(FMU), str(tmp_path_factory.mktemp("fmu")))
+    yield folder
+    shutil.rmtree(folder, ignore_errors=True)
+
+
+@pytest.fixture(scope="session")
+def md():
+    return read_model_description(str(FMU))
+
+
+def vr(md, name):
+    return next(v.valueReference for v in md.modelVariables if v.name == name)
+
+
+class Messages:
+    """Collects what the FMU logs through the fmi2CallbackLogger."""
+
+    def __init__(self):
+        self.lines = []
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
+        addLoggerProxy(byref(self.callbacks))
+
+    def _log(self, env, name, status, category, message):
+        self.lines.append(message.decode())
+
+    def text(self):
+        return "\n".join(self.lines)
+
+
+def slave(unzipped, md, name="dtd", messages=None):
+    fmu = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=unzipped,
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName=name,
+    )
+    fmu.instantiate(callbacks=None if messages is None else messages.callbacks)
+    return fmu
+
+
+def start(fmu, md, parameters=None):
+    fmu.setupExperiment(startTime=0.0)
+    for name, value in (parameters or {}).items():
+        fmu.setReal([vr(md, name)], [value])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+
+
+def dtd_run(tmp_path, interpolation, duration):
+    scenario = tmp_path / "trip.toml"
+    scenario.write_text(TRIP_OUT.format(interpolation=interpolation, duration=duration))
+    out = tmp_path / "out"
+    subprocess.run([str(DTD), "run", str(scenario), "--out", str(out)], check=True, capture_output=True)
+    data = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
+    return data
+
+
+def trip_signal(t):
+    """The scenario's trapezoidal hook profile (same formulas as scenario.rs)."""
+    distance, t0, duration, ramp = -5.0, 1.0, 10.0, 2.0
+    tau = np.clip(t - t0, 0.0, duration)
+    v_max = distance / (duration - ramp)
+    a = v_max / ramp
+    rest = duration - tau
+    return np.where(
+        tau < ramp,
+        0.5 * a * tau**2,
+        np.where(tau <= duration - ramp, 0.5 * a * ramp**2 + v_max * (tau - ramp), distance - 0.5 * a * rest**2),
+    )
+
+
+def test_validate_fmu_finds_no_problems():
+    assert validate_fmu(str(FMU)) == []
+
+
+def test_model_description_declares_interface(md):
+    names = [v.name for v in md.modelVariables]
+    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    assert outputs[0] == "hook_load"
+    for name in ["hook_displacement", "wob", "friction_model", "mu_static", "survey_file", "max_time_step"]:
+        assert name in names
+    cs = md.coSimulation
+    assert cs.canHandleVariableCommunicationStepSize and cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    assert not cs.canBeInstantiatedOnlyOncePerProcess and not cs.needsExecutionTool
+
+
+def test_simulate_fmu_matches_dtd_run(tmp_path):
+    # fmpy's simulate_fmu holds inputs over each step (its set_input_derivatives is broken
+    # in 0.3.32 for FMUs with other than 9 inputs), so dtd runs with held inputs too.
+    duration = 20.0
+    reference = dtd_run(tmp_path, "hold", duration)
+    t = reference["time"]
+    signals = np.array(list(zip(t, trip_signal(t), 0 * t)), dtype=[("time", float), ("hook_displacement", float), ("wob", float)])
+    result = simulate_fmu(str(FMU), stop_time=duration, output_interval=0.01, input=signals, output=["hook_load"])
+    assert len(result) == len(reference)
+    np.testing.assert_allclose(result["time"], t, atol=1e-9)
+    np.testing.assert_allclose(result["hook_load"], reference["hook_load"], rtol=1e-3)
+
+
+def test_input_derivatives_match_dtd_linear_interpolation(tmp_path, unzipped, md):
+    duration = 15.0
+    reference = dtd_run(tmp_path, "linear", duration)
+    t = reference["time"]
+    u = trip_signal(t)
+    fmu = slave(unzipped, md)
+    start(fmu, md)
+    hook, load = vr(md, "hook_displacement"), vr(md, "hook_load")
+    loads = [fmu.getReal([load])[0]]
+    h = 0.01
+    for k in range(len(t) - 1):
+        fmu.setReal([hook], [u[k]])
+        fmu.setRealInputDerivatives([hook], [1], [(u[k + 1] - u[k]) / h])
+        fmu.doStep(t[k], h)
+        loads.append(fmu.getReal([load])[0])
+    fmu.terminate()
+    fmu.freeInstance()
+    np.testing.assert_allclose(loads, reference["hook_load"], rtol=1e-3)
+
+
+def run_steps(fmu, md, steps, h=0.01, t0=0.0):
+    hook, load = vr(md, "hook_displacement"), vr(md, "hook_load")
+    loads = []
+    for k in range(steps):
+        t = t0 + k * h
+        fmu.setReal([hook], [-0.5 * max(0.0, t - 0.5)])
+        fmu.doStep(t, h)
+        loads.append(fmu.getReal([load])[0])
+    return loads
+
+
+def test_two_instances_side_by_side_are_independent(unzipped, md):
+    alone = slave(unzipped, md, "alone")
+    start(alone, md, {"mu_dynamic": 0.1, "mu_static": 0.15})
+    reference = run_steps(alone, md, 200)
+    alone.freeInstance()
+
+    a = slave(unzipped, md, "a")
+    b = slave(unzipped, md, "b")
+    start(a, md, {"mu_dynamic": 0.1, "mu_static": 0.15})
+    start(b, md, {"mu_dynamic": 0.3, "mu_static": 0.35})
+    loads_a, loads_b = [], []
+    for k in range(200):
+        loads_a += run_steps(a, md, 1, t0=k * 0.01)
+        loads_b += run_steps(b, md, 1, t0=k * 0.01)
+    assert loads_a == reference, "interleaving with another instance changes nothing"
+    assert loads_b[-1] > loads_a[-1] + 10e3, "more friction, more pick-up load"
+    a.freeInstance()
+    b.freeInstance()
+
+
+def test_steps_on_another_thread_than_instantiation(unzipped, md):
+    fmu = slave(unzipped, md, "threads")
+    start(fmu, md)
+    results = []
+    worker = threading.Thread(target=lambda: results.extend(run_steps(fmu, md, 100)))
+    worker.start()
+    worker.join()
+    assert len(results) == 100 and all(math.isfinite(x) for x in results)
+    fmu.freeInstance()
+
+
+def test_reset_returns_to_defaults(unzipped, md):
+    fmu = slave(unzipped, md)
+    start(fmu, md)
+    first = run_steps(fmu, md, 100)
+    fmu.reset()
+    start(fmu, md)
+    again = run_steps(fmu, md, 100)
+    assert again == first
+    fmu.freeInstance()
+
+
+def test_state_rollback_repeats_bit_identical(unzipped, md):
+    fmu = slave(unzipped, md)
+    start(fmu, md)
+    run_steps(fmu, md, 300)
+    state = fmu.getFMUstate()
+    ahead = run_steps(fmu, md, 100, t0=3.0)
+    fmu.setFMUstate(state)
+    repeated = run_steps(fmu, md, 100, t0=3.0)
+    assert repeated == ahead
+    serialized = fmu.serializeFMUstate(state)
+    restored = fmu.deSerializeFMUstate(serialized)
+    fmu.setFMUstate(restored)
+    assert run_steps(fmu, md, 100, t0=3.0) == ahead
+    fmu.freeFMUstate(state)
+    fmu.freeFMUstate(restored)
+    fmu.freeInstance()
+
+
+def refused(call, messages, expected):
+    with pytest.raises(FMICallException):
+        call()
+    assert expected in messages.text(), messages.text()
+
+
+def test_misuse_is_refused_with_a_message_and_the_instance_survives(unzipped, md):
+    messages = Messages()
+    fmu = slave(unzipped, md, messages=messages)
+    refused(lambda: fmu.doStep(0.0, 0.01), messages, "fmi2DoStep: Illegal call sequence")
+    fmu.setupExperiment(startTime=0.0)
+    refused(lambda: fmu.setReal([vr(md, "pipe_id")], [float("nan")]), messages, "pipe_id = NaN")
+    refused(lambda: fmu.setReal([vr(md, "segment_length")], [-9.0]), messages, "segment_length = -9")
+    refused(lambda: fmu.setReal([9999], [1.0]), messages, "unknown value reference 9999")
+    refused(lambda: fmu.setReal([vr(md, "hook_load")], [1.0]), messages, "is an output")
+    refused(lambda: fmu.setInteger([vr(md, "friction_model")], [7]), messages, "friction_model = 7")
+    fmu.enterInitializationMode()
+    fmu.setReal([vr(md, "pipe_id")], [0.2])  # above the OD: refused when the model is built
+    refused(fmu.exitInitializationMode, messages, "below the OD")
+    fmu.setReal([vr(md, "pipe_id")], [0.1])
+    fmu.setReal([vr(md, "max_time_step")], [0.01])
+    refused(fmu.exitInitializationMode, messages, "CFL")
+    fmu.setReal([vr(md, "max_time_step")], [2e-4])
+    fmu.setString([vr(md, "survey_file")], ["missing.csv"])
+    refused(fmu.exitInitializationMode, messages, "missing.csv")
+    fmu.setString([vr(md, "survey_file")], [""])
+    fmu.exitInitializationMode()
+    refused(lambda: fmu.setReal([vr(md, "mu_dynamic")], [0.3]), messages, "`mu_dynamic`: Illegal call sequence")
+    refused(lambda: fmu.setReal([vr(md, "hook_displacement")], [float("inf")]), messages, "hook_displacement = inf")
+    refused(lambda: fmu.doStep(0.0, -1.0), messages, "communicationStepSize = -1")
+    refused(lambda: fmu.doStep(5.0, 0.01), messages, "differs from the FMU's time")
+    # Still usable after all that.
+    loads = run_steps(fmu, md, 10)
+    assert all(math.isfinite(x) for x in loads)
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def test_resource_survey_gives_the_profile_result(unzipped, md):
+    profile = slave(unzipped, md, "profile")
+    start(profile, md)
+    survey = slave(unzipped, md, "survey")
+    survey.setupExperiment(startTime=0.0)
+    survey.setString([vr(md, "survey_file")], ["example_survey.csv"])
+    survey.enterInitializationMode()
+    survey.exitInitializationMode()
+    load = vr(md, "hook_load")
+    a, b = profile.getReal([load])[0], survey.getReal([load])[0]
+    assert abs(a - b) < 1e-6 * a
+    profile.freeInstance()
+    survey.freeInstance()
+
+
+def test_outputs_readable_in_initialization_mode(unzipped, md):
+    fmu = slave(unzipped, md)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    reals = [v.valueReference for v in md.modelVariables if v.type == "Real"]
+    values = fmu.getReal(reals)
+    assert all(math.isfinite(v) for v in values)
+    assert values[reals.index(vr(md, "hook_load"))] > 100e3
+    fmu.exitInitializationMode()
+    fmu.freeInstance()
+
+
+def test_null_pointers_are_refused(unzipped, md):
+    messages = Messages()
+    fmu = slave(unzipped, md, messages=messages)
+    start(fmu, md)
+    refused(lambda: fmu.fmi2GetReal(fmu.component, None, 1, None), messages, "fmi2GetReal: vr is NULL")
+    refused(lambda: fmu.fmi2DoStep(None, 0.0, 0.01, 1), messages, "")
+    vrs = (c_uint32 * 1)(vr(md, "hook_load"))
+    out = (c_double * 1)()
+    assert fmu.fmi2GetReal(fmu.component, vrs, 1, out) == 0 and out[0] > 0
+    fmu.freeInstance()
