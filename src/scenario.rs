@@ -15,8 +15,9 @@
 //! The runner samples the hook profile at every output point and hands the step's
 //! start value and slope to [`Simulation::advance`], i.e. the inputs are linearly
 //! interpolated between output points — what an FMI master does that sets input
-//! derivatives. With `input_interpolation = "hold"` the inputs are held over each step
-//! instead, as a master without input derivatives (fmpy's `simulate_fmu` default) does.
+//! derivatives. With `input_interpolation = "values_only"` the runner hands over values
+//! only, as a master without input derivatives (fmpy's `simulate_fmu` default) does: the
+//! WOB is then held and the hook ramps to the given value over the step.
 
 use std::path::{Path, PathBuf};
 
@@ -216,8 +217,8 @@ pub enum Interpolation {
     /// Linear between output points (value and slope).
     #[default]
     Linear,
-    /// Held at the step's start value.
-    Hold,
+    /// Values only, no derivatives (WOB held, hook ramping to the value).
+    ValuesOnly,
 }
 
 fn default_output_step() -> f64 {
@@ -295,16 +296,15 @@ impl ScenarioFile {
             let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
             let (u0, u1) = (s.hook.kinematics(t0).0, s.hook.kinematics(t1).0);
             let (w0, w1) = (s.wob.at(t0), s.wob.at(t1));
-            let slope = match s.input_interpolation {
-                Interpolation::Linear => 1.0 / h,
-                Interpolation::Hold => 0.0,
-            };
-            let input = StepInput {
-                hook_displacement: u0,
-                hook_velocity: (u1 - u0) * slope,
-                hook_acceleration: None,
-                wob: w0,
-                wob_rate: (w1 - w0) * slope,
+            let input = match s.input_interpolation {
+                Interpolation::Linear => StepInput {
+                    hook_displacement: u0,
+                    hook_velocity: Some((u1 - u0) / h),
+                    hook_acceleration: None,
+                    wob: w0,
+                    wob_rate: (w1 - w0) / h,
+                },
+                Interpolation::ValuesOnly => StepInput::ramp_to(u0, w0),
             };
             sim.advance(h, &input)?;
             series.push(*sim.outputs());

@@ -21,10 +21,14 @@ const HOOK_AT_REST_M: f64 = 1e-12;
 /// Inputs over one communication step: values at its start and their rates.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct StepInput {
-    /// Hook displacement at the step start [m, + down].
+    /// Hook displacement [m, + down]: at the step start when `hook_velocity` is given,
+    /// otherwise the position the hook reaches at the step end.
     pub hook_displacement: f64,
-    /// Hook velocity over the step (first derivative) [m/s].
-    pub hook_velocity: f64,
+    /// Hook velocity over the step (first derivative) [m/s]. `None`: the hook moves
+    /// linearly from where it is to `hook_displacement` over the step, so that a master
+    /// that only sets values never makes the hook jump (a jump of the top node is an
+    /// infinite velocity, which shakes the string and falsifies the friction).
+    pub hook_velocity: Option<f64>,
     /// Hook acceleration (second derivative), when the caller knows it [m/s²]; otherwise it
     /// is estimated from the change of `hook_velocity` between steps.
     pub hook_acceleration: Option<f64>,
@@ -35,8 +39,8 @@ pub struct StepInput {
 }
 
 impl StepInput {
-    /// Inputs held constant over the step.
-    pub fn held(hook_displacement: f64, wob: f64) -> Self {
+    /// Hook ramping to `hook_displacement` over the step, WOB held.
+    pub fn ramp_to(hook_displacement: f64, wob: f64) -> Self {
         StepInput {
             hook_displacement,
             wob,
@@ -248,22 +252,24 @@ impl Simulation {
             });
         }
         check_finite("hook_displacement", input.hook_displacement)?;
-        check_finite("hook_velocity", input.hook_velocity)?;
+        check_finite("hook_velocity", input.hook_velocity.unwrap_or(0.0))?;
         check_finite("hook_acceleration", input.hook_acceleration.unwrap_or(0.0))?;
         check_wob(input.wob)?;
         check_finite("wob_rate", input.wob_rate)?;
 
         let steps = ((h / self.dt_max) * (1.0 - 1e-12)).ceil().max(1.0);
         let dt = h / steps;
-        let curvature = input.hook_acceleration.unwrap_or(0.0);
-        let hook_at = |tau: f64| {
-            input.hook_displacement + input.hook_velocity * tau + 0.5 * curvature * tau * tau
+        let start = self.state.hook.displacement;
+        let (origin, slope) = match input.hook_velocity {
+            Some(v) => (input.hook_displacement, v),
+            None => (start, (input.hook_displacement - start) / h),
         };
+        let curvature = input.hook_acceleration.unwrap_or(0.0);
+        let hook_at = |tau: f64| origin + slope * tau + 0.5 * curvature * tau * tau;
         let wob_at = |tau: f64| (input.wob + input.wob_rate * tau).max(0.0);
 
-        let start = self.state.hook.displacement;
         let end = hook_at(h);
-        let velocity = input.hook_velocity + curvature * h;
+        let velocity = slope + curvature * h;
         let acceleration = input
             .hook_acceleration
             .unwrap_or((velocity - self.state.hook.velocity) / h);

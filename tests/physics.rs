@@ -55,7 +55,7 @@ fn run(
         let (u0, u1) = (hook(t), hook(t + h));
         let input = StepInput {
             hook_displacement: u0,
-            hook_velocity: (u1 - u0) / h,
+            hook_velocity: Some((u1 - u0) / h),
             wob,
             ..Default::default()
         };

@@ -114,7 +114,7 @@ pub struct Instance {
     sim: Option<Simulation>,
     time: f64,
     hook_offset: f64,
-    hook_rate: f64,
+    hook_rate: Option<f64>,
     hook_acceleration: Option<f64>,
     wob_rate: f64,
     strings: Vec<std::ffi::CString>,
@@ -139,7 +139,7 @@ impl Instance {
             sim: None,
             time: 0.0,
             hook_offset: 0.0,
-            hook_rate: 0.0,
+            hook_rate: None,
             hook_acceleration: None,
             wob_rate: 0.0,
             strings: Vec::new(),
@@ -351,7 +351,7 @@ impl Instance {
                 ));
             }
             match (*vr, *order) {
-                (1, 1) => staged.0 = *value,
+                (1, 1) => staged.0 = Some(*value),
                 (1, 2) => staged.1 = Some(*value),
                 (2, 1) => staged.2 = *value,
                 (2, 2) => {}
@@ -402,7 +402,7 @@ impl Instance {
         self.values.outputs = *sim.outputs();
         self.time = current + h;
         // Input derivatives hold for one step only.
-        (self.hook_rate, self.hook_acceleration, self.wob_rate) = (0.0, None, 0.0);
+        (self.hook_rate, self.hook_acceleration, self.wob_rate) = (None, None, 0.0);
         Ok(Status::Ok)
     }
 
@@ -436,7 +436,7 @@ impl Instance {
         self.hook_offset = snapshot.hook_offset;
         self.values.hook_displacement = snapshot.hook_displacement;
         self.values.wob = snapshot.wob;
-        (self.hook_rate, self.hook_acceleration, self.wob_rate) = (0.0, None, 0.0);
+        (self.hook_rate, self.hook_acceleration, self.wob_rate) = (None, None, 0.0);
         Ok(())
     }
 }

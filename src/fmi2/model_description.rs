@@ -35,9 +35,9 @@ fn head<T>(xml: &mut String, v: &Variable<T>) {
         Causality::Input => ("continuous", ""),
         Causality::Output => ("continuous", " initial=\"calculated\""),
     };
-    write!(
+    writeln!(
         xml,
-        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"{} description=\"{}\">\n",
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"{} description=\"{}\">",
         v.name,
         v.vr,
         v.causality.as_str(),
@@ -244,8 +244,10 @@ with Karnopp stick/slip friction, buoyancy and Bingham-plastic mud flow. The hoo
 The comparison models (static soft string, rigid string, elastic with constant friction direction)
 are selectable with <code>friction_model</code>.</p>
 <p>The FMU sub-steps each communication step internally (at most <code>max_time_step</code>, and at most 0.9 of
-the CFL limit). Inputs are held over a step, or linearly interpolated when the master sets input
-derivatives (<code>canInterpolateInputs</code>). The state can be stored, restored and serialized.</p>
+the CFL limit). When the master sets input derivatives (<code>canInterpolateInputs</code>, orders 1 and 2)
+the inputs follow them over the step. Without them the WOB is held and the hook moves linearly
+from where it is to the value just set, reaching it at the end of the step: a hook that jumped
+would shake the string and falsify the friction. The state can be stored, restored and serialized.</p>
 <p>The default parameters are the paper's case: vertical to 1000 m, build at R = 300 m to 90°,
 horizontal to 2700 m MD; 5-inch drill pipe of 29.05 kg/m; mud 1.1 g/cm³, PV 20 mPa·s, YP 3 Pa; μ<sub>d</sub> = 0.2,
 μ<sub>s</sub> = 0.25. <code>resources/</code> holds an example survey (<code>example_survey.csv</code>) and string table
@@ -256,7 +258,7 @@ t = np.arange(0, 60.01, 0.01)
 u = np.interp(t, [0, 5, 25, 60], [0, 0, -10, -10])   # trip out 10 m
 signals = np.array(list(zip(t, u, 0 * t)), dtype=[("time", float), ("hook_displacement", float), ("wob", float)])
 result = fmpy.simulate_fmu("{id}.fmu", stop_time=60, output_interval=0.01, input=signals,
-                           set_input_derivatives=True, output=["hook_load"])</pre>
+                           output=["hook_load"])</pre>
 <h2>Variables</h2>
 <table><tr><th>name</th><th>causality</th><th>unit</th><th>default</th><th>description</th></tr>
 {rows}</table>

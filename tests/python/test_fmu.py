@@ -127,10 +127,10 @@ def test_model_description_declares_interface(md):
 
 
 def test_simulate_fmu_matches_dtd_run(tmp_path):
-    # fmpy's simulate_fmu holds inputs over each step (its set_input_derivatives is broken
-    # in 0.3.32 for FMUs with other than 9 inputs), so dtd runs with held inputs too.
+    # fmpy's simulate_fmu sets input values only (its set_input_derivatives is broken in
+    # 0.3.32 for FMUs with other than 9 continuous inputs), so dtd runs that way too.
     duration = 20.0
-    reference = dtd_run(tmp_path, "hold", duration)
+    reference = dtd_run(tmp_path, "values_only", duration)
     t = reference["time"]
     signals = np.array(list(zip(t, trip_signal(t), 0 * t)), dtype=[("time", float), ("hook_displacement", float), ("wob", float)])
     result = simulate_fmu(str(FMU), stop_time=duration, output_interval=0.01, input=signals, output=["hook_load"])

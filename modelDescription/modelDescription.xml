@@ -1,0 +1,172 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{5b0e6a8e-3f1d-4c2a-9d7e-2a1f0c9b7d41}"
+  description="Dynamic torque and drag of a drill string: hook displacement and WOB in, hook load out"
+  generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
+  variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="DynamicTorqueDrag" needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true"
+    maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="kN" factor="0.001"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="ft" factor="3.280839895"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
+    <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/><DisplayUnit name="bar" factor="1e-5"/></Unit>
+    <Unit name="kg/m"><BaseUnit kg="1" m="-1"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+    <Unit name="Pa.s"><BaseUnit kg="1" m="-1" s="-1"/></Unit>
+    <Unit name="m3/s"><BaseUnit m="3" s="-1"/></Unit>
+    <Unit name="N.s/m2"><BaseUnit kg="1" m="-1" s="-1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1"/>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Force"><Real quantity="Force" unit="N" displayUnit="kN"/></SimpleType>
+    <SimpleType name="Angle"><Real quantity="Angle" unit="rad" displayUnit="deg"/></SimpleType>
+    <SimpleType name="Pressure"><Real quantity="Pressure" unit="Pa" displayUnit="bar"/></SimpleType>
+    <SimpleType name="FrictionModel"><Enumeration>
+      <Item name="static" value="1" description="Static soft string (Johancsik)"/>
+      <Item name="rigid" value="2" description="Rigid dynamic string (Miska)"/>
+      <Item name="elastic_constant" value="3" description="Elastic string, constant friction direction"/>
+      <Item name="elastic_karnopp" value="4" description="Elastic string, Karnopp friction (the paper's model)"/>
+    </Enumeration></SimpleType>
+    <SimpleType name="InitialFriction"><Enumeration>
+      <Item name="none" value="1" description="No friction at rest"/>
+      <Item name="pick_up" value="2" description="Friction mobilised against upward motion"/>
+      <Item name="slack_off" value="3" description="Friction mobilised against downward motion"/>
+    </Enumeration></SimpleType>
+  </TypeDefinitions>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="hook_displacement" valueReference="1" causality="input" variability="continuous" description="Hook displacement, positive down (into the hole), 0 at the start">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wob" valueReference="2" causality="input" variability="continuous" description="Weight on bit (0 = off bottom); the bit force is -wob">
+      <Real declaredType="Force" unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hook_load" valueReference="10" causality="output" variability="continuous" initial="calculated" description="Hook load: real axial force the hook exerts on the string, upward positive">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="bit_displacement" valueReference="11" causality="output" variability="continuous" initial="calculated" description="Bit displacement since the start, positive down">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bit_velocity" valueReference="12" causality="output" variability="continuous" initial="calculated" description="Bit velocity, positive down">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="stick_fraction" valueReference="13" causality="output" variability="continuous" initial="calculated" description="Fraction of the string's free nodes that stick">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="min_effective_force" valueReference="14" causality="output" variability="continuous" initial="calculated" description="Smallest effective axial force along the string (negative = compression)">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_effective_force" valueReference="15" causality="output" variability="continuous" initial="calculated" description="Largest effective axial force along the string">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="string_stretch" valueReference="16" causality="output" variability="continuous" initial="calculated" description="Change of the string's length since the start (bit minus hook displacement)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_static" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Maximum sticking friction factor (Karnopp)">
+      <Real unit="1" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_dynamic" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Sliding friction factor">
+      <Real unit="1" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="karnopp_velocity" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Karnopp velocity band: |v| below it counts as at rest">
+      <Real unit="m/s" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="kop_depth" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="Kick-off depth (MD) of the built-in profile">
+      <Real unit="m" start="1000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="build_radius" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="Radius of the build section of the built-in profile">
+      <Real unit="m" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="final_inclination" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="Inclination after the build of the built-in profile">
+      <Real declaredType="Angle" unit="rad" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="azimuth" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="Azimuth of the built-in profile">
+      <Real declaredType="Angle" unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="total_depth" valueReference="114" causality="parameter" variability="fixed" initial="exact" description="Total depth (MD) of the built-in profile = bit depth">
+      <Real unit="m" start="2700.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pipe_od" valueReference="120" causality="parameter" variability="fixed" initial="exact" description="Pipe outer diameter (one-section string)">
+      <Real unit="m" start="0.127"/>
+    </ScalarVariable>
+    <ScalarVariable name="pipe_id" valueReference="121" causality="parameter" variability="fixed" initial="exact" description="Pipe inner diameter (one-section string)">
+      <Real unit="m" start="0.1086104"/>
+    </ScalarVariable>
+    <ScalarVariable name="pipe_linear_mass" valueReference="122" causality="parameter" variability="fixed" initial="exact" description="Pipe mass per length in air, tool joints included">
+      <Real unit="kg/m" start="29.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="young_modulus" valueReference="123" causality="parameter" variability="fixed" initial="exact" description="Young's modulus of the pipe">
+      <Real declaredType="Pressure" unit="Pa" start="207000000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="poisson_ratio" valueReference="124" causality="parameter" variability="fixed" initial="exact" description="Poisson ratio of the pipe">
+      <Real unit="1" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="hole_diameter" valueReference="130" causality="parameter" variability="fixed" initial="exact" description="Hole diameter (annulus)">
+      <Real unit="m" start="0.21589999999999998"/>
+    </ScalarVariable>
+    <ScalarVariable name="mud_density" valueReference="131" causality="parameter" variability="fixed" initial="exact" description="Mud density">
+      <Real unit="kg/m3" start="1100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="plastic_viscosity" valueReference="132" causality="parameter" variability="fixed" initial="exact" description="Bingham plastic viscosity PV">
+      <Real unit="Pa.s" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="yield_point" valueReference="133" causality="parameter" variability="fixed" initial="exact" description="Bingham yield point YP">
+      <Real declaredType="Pressure" unit="Pa" start="3.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pump_rate" valueReference="134" causality="parameter" variability="fixed" initial="exact" description="Pump rate (down the pipe, up the annulus)">
+      <Real unit="m3/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="annulus_back_pressure" valueReference="135" causality="parameter" variability="fixed" initial="exact" description="Annular pressure at surface (gauge)">
+      <Real declaredType="Pressure" unit="Pa" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pipe_drag_coefficient" valueReference="136" causality="parameter" variability="fixed" initial="exact" description="Viscous mud drag on the moving pipe per length and velocity (0 = paper's model)">
+      <Real unit="N.s/m2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="segment_length" valueReference="140" causality="parameter" variability="fixed" initial="exact" description="Largest segment length of the discretisation">
+      <Real unit="m" start="9.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_time_step" valueReference="141" causality="parameter" variability="fixed" initial="exact" description="Largest internal time step (at most the CFL limit segment_length / wave speed)">
+      <Real unit="s" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_model" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="Which model runs">
+      <Enumeration declaredType="FrictionModel" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="initial_friction" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Friction state of the string at rest at the start">
+      <Enumeration declaredType="InitialFriction" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="fluid_enabled" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="String in mud (buoyancy, pressures); false = in air">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="survey_file" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="Survey CSV (md, inclination, azimuth in m, deg, deg); empty = the built-in profile; relative names resolve in resources/">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="string_file" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="String-table CSV (sections bit first, SI units); empty = one section of the pipe_* parameters">
+      <String start=""/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

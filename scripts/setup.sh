@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs what the quick start and the tests need beyond Rust and python3: the Debian
+# packages the plots link against (checked with dpkg -s, installed with apt-get as root)
+# and a Python virtual environment .venv with the pinned packages of requirements.txt.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+missing=()
+for pkg in libfontconfig1-dev libfreetype-dev fonts-dejavu-core python3-venv; do
+  dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  # python3-venv only matters where python3 is Debian's; skip it if venv already works.
+  if python3 -c 'import venv, ensurepip' 2>/dev/null; then
+    missing=("${missing[@]/python3-venv}")
+  fi
+  pkgs=$(printf '%s ' "${missing[@]}" | xargs)
+  if [ -n "$pkgs" ]; then
+    echo "setup: installing Debian packages: $pkgs" >&2
+    if [ "$(id -u)" -eq 0 ]; then
+      apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $pkgs >/dev/null
+    else
+      sudo apt-get update -qq && sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $pkgs >/dev/null
+    fi
+  fi
+fi
+
+if [ ! -x .venv/bin/python ] || ! cmp -s scripts/requirements.txt .venv/requirements.txt; then
+  echo "setup: creating .venv with the pinned Python packages" >&2
+  rm -rf .venv
+  python3 -m venv .venv
+  .venv/bin/pip install -q --upgrade pip >/dev/null
+  .venv/bin/pip install -q -r scripts/requirements.txt
+  cp scripts/requirements.txt .venv/requirements.txt
+fi
