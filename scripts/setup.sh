@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs what the quick start and the tests need beyond Rust and python3: the Debian
-# packages the plots link against (checked with dpkg -s, installed with apt-get as root)
+# packages the plots link against and libclang-dev, which bindgen in `fmi-sys` (under the
+# `fmi` crate of the importer test) needs (checked with dpkg -s, installed with apt-get as root)
 # and a Python virtual environment .venv with the pinned packages of requirements.txt.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 missing=()
-for pkg in libfontconfig1-dev libfreetype-dev fonts-dejavu-core python3-venv; do
+for pkg in libfontconfig1-dev libfreetype-dev fonts-dejavu-core libclang-dev python3-venv; do
   dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
 done
 if [ ${#missing[@]} -gt 0 ]; then
