@@ -13,20 +13,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 from fmpy import simulate_fmu
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from hook_profiles import trapezoidal  # noqa: E402
+
 # Trip out 10 m: accelerate 2 s, cruise, decelerate 2 s, between t = 5 s and 25 s.
 DISTANCE, START, DURATION, RAMP, STOP, STEP = -10.0, 5.0, 20.0, 2.0, 60.0, 0.01
 
 
 def hook(t):
-    tau = np.clip(t - START, 0.0, DURATION)
-    v_max = DISTANCE / (DURATION - RAMP)
-    a = v_max / RAMP
-    rest = DURATION - tau
-    return np.where(
-        tau < RAMP,
-        0.5 * a * tau**2,
-        np.where(tau <= DURATION - RAMP, 0.5 * a * RAMP**2 + v_max * (tau - RAMP), DISTANCE - 0.5 * a * rest**2),
-    )
+    return trapezoidal(t, DISTANCE, START, DURATION, RAMP)
 
 
 def main():

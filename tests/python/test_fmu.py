@@ -4,6 +4,7 @@ several instances, reset, state rollback, and every misuse refused without a cra
 import math
 import shutil
 import subprocess
+import sys
 import threading
 from ctypes import byref, c_uint32, c_double
 from pathlib import Path
@@ -17,6 +18,9 @@ from fmpy.logging import addLoggerProxy
 from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "scripts"))
+from hook_profiles import trapezoidal  # noqa: E402
+
 FMU = ROOT / "target" / "fmu" / "DynamicTorqueDrag.fmu"
 DTD = ROOT / "target" / "release" / "dtd"
 
@@ -98,17 +102,8 @@ def dtd_run(tmp_path, interpolation, duration):
 
 
 def trip_signal(t):
-    """The scenario's trapezoidal hook profile (same formulas as scenario.rs)."""
-    distance, t0, duration, ramp = -5.0, 1.0, 10.0, 2.0
-    tau = np.clip(t - t0, 0.0, duration)
-    v_max = distance / (duration - ramp)
-    a = v_max / ramp
-    rest = duration - tau
-    return np.where(
-        tau < ramp,
-        0.5 * a * tau**2,
-        np.where(tau <= duration - ramp, 0.5 * a * ramp**2 + v_max * (tau - ramp), distance - 0.5 * a * rest**2),
-    )
+    """The scenario's trapezoidal hook profile."""
+    return trapezoidal(t, -5.0, 1.0, 10.0, 2.0)
 
 
 def test_validate_fmu_finds_no_problems():
