@@ -14,35 +14,51 @@ fn range(values: impl Iterator<Item = f64> + Clone) -> std::ops::Range<f64> {
     (lo - pad)..(hi + pad)
 }
 
-/// Hook load [kN] versus time [s].
-pub fn hook_load(path: &Path, title: &str, series: &[Outputs]) -> PlotResult {
-    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let t_max = series.last().map_or(1.0, |o| o.time);
-    let loads = series.iter().map(|o| o.hook_load / 1e3);
-    let mut chart = ChartBuilder::on(&root)
+/// One labelled curve with axes, caption and legend, drawn on `area`.
+fn line_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    (x_desc, y_desc, label): (&str, &str, &str),
+    points: Vec<(f64, f64)>,
+) -> PlotResult
+where
+    DB::ErrorType: 'static,
+{
+    let x_max = points.last().map_or(1.0, |p| p.0);
+    let mut chart = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 24))
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(70)
-        .build_cartesian_2d(0.0..t_max, range(loads.clone()))?;
+        .build_cartesian_2d(0.0..x_max, range(points.iter().map(|p| p.1)))?;
     chart
         .configure_mesh()
-        .x_desc("time [s]")
-        .y_desc("hook load [kN]")
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .draw()?;
     chart
-        .draw_series(LineSeries::new(
-            series.iter().map(|o| (o.time, o.hook_load / 1e3)),
-            &BLUE,
-        ))?
-        .label("hook load")
+        .draw_series(LineSeries::new(points, &BLUE))?
+        .label(label)
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
     chart
         .configure_series_labels()
         .border_style(BLACK)
         .background_style(WHITE)
         .draw()?;
+    Ok(())
+}
+
+/// Hook load [kN] versus time [s].
+pub fn hook_load(path: &Path, title: &str, series: &[Outputs]) -> PlotResult {
+    let root = BitMapBackend::new(path, (1000, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let points = series.iter().map(|o| (o.time, o.hook_load / 1e3)).collect();
+    line_panel(
+        &root,
+        title,
+        ("time [s]", "hook load [kN]", "hook load"),
+        points,
+    )?;
     root.present()?;
     Ok(())
 }
@@ -53,27 +69,17 @@ pub fn profile(path: &Path, title: &str, p: &Profile) -> PlotResult {
     root.fill(&WHITE)?;
     let (top, bottom) = root.split_vertically(480);
     let md_max = p.md.last().copied().unwrap_or(1.0);
-    let forces = p.effective_force.iter().map(|f| f / 1e3);
-    let mut chart = ChartBuilder::on(&top)
-        .caption(title, ("sans-serif", 24))
-        .margin(15)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..md_max, range(forces.clone()))?;
-    chart
-        .configure_mesh()
-        .x_desc("measured depth [m]")
-        .y_desc("effective axial force [kN]")
-        .draw()?;
-    chart
-        .draw_series(LineSeries::new(p.md.iter().copied().zip(forces), &BLUE))?
-        .label("effective force (+ tension)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
-    chart
-        .configure_series_labels()
-        .border_style(BLACK)
-        .background_style(WHITE)
-        .draw()?;
+    let points =
+        p.md.iter()
+            .zip(&p.effective_force)
+            .map(|(&md, f)| (md, f / 1e3))
+            .collect();
+    let labels = (
+        "measured depth [m]",
+        "effective axial force [kN]",
+        "effective force (+ tension)",
+    );
+    line_panel(&top, title, labels, points)?;
 
     let mut states = ChartBuilder::on(&bottom)
         .margin(15)
