@@ -148,6 +148,9 @@
     <ScalarVariable name="string_file" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="String-table CSV (sections bit first, SI units); empty = one section of the pipe_* parameters">
       <String start=""/>
     </ScalarVariable>
+    <ScalarVariable name="friction_states" valueReference="410" causality="output" variability="discrete" initial="calculated" description="Friction state of every node from the hook to the bit: S stick, U sliding up, D sliding down (nodes are equally spaced within each pipe section)">
+      <String/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -158,6 +161,7 @@
       <Unknown index="7" dependencies=""/>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="3"/>
@@ -167,6 +171,7 @@
       <Unknown index="7"/>
       <Unknown index="8"/>
       <Unknown index="9"/>
+      <Unknown index="37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::variables::{self, BOOLEANS, Causality, INTEGERS, REALS, STRINGS, Values, Variable};
 use crate::error::Error;
+use crate::friction::NodeFriction;
 use crate::solver::{Simulation, State, StepInput};
 
 /// fmi2Status values.
@@ -226,10 +227,25 @@ impl Instance {
 
     fn build(&mut self) -> Result<(), Error> {
         let base = self.resources.clone().unwrap_or_else(|| PathBuf::from("."));
-        let sim = self.values.config.build(&base, self.values.wob)?;
-        self.values.outputs = *sim.outputs();
-        self.sim = Some(sim);
+        self.sim = Some(self.values.config.build(&base, self.values.wob)?);
+        self.publish();
         Ok(())
+    }
+
+    /// Copies the simulation's outputs into the values importers read.
+    fn publish(&mut self) {
+        let sim = self.sim.as_ref().expect("published after a build");
+        self.values.outputs = *sim.outputs();
+        self.values.friction_states = sim
+            .state()
+            .node_friction
+            .iter()
+            .map(|f| match f {
+                NodeFriction::Stick => 'S',
+                NodeFriction::SlideUp => 'U',
+                NodeFriction::SlideDown => 'D',
+            })
+            .collect();
     }
 
     /// In initialization mode the outputs are those of the initial equilibrium with the
@@ -399,7 +415,7 @@ impl Instance {
             }
             return refuse(e.to_string());
         }
-        self.values.outputs = *sim.outputs();
+        self.publish();
         self.time = current + h;
         // Input derivatives hold for one step only.
         (self.hook_rate, self.hook_acceleration, self.wob_rate) = (None, None, 0.0);
@@ -431,7 +447,7 @@ impl Instance {
         let sim = self.sim.as_mut().expect("built in StepComplete");
         sim.set_state(snapshot.state.clone())
             .map_err(|e| (Status::Error, e.to_string()))?;
-        self.values.outputs = *sim.outputs();
+        self.publish();
         self.time = snapshot.time;
         self.hook_offset = snapshot.hook_offset;
         self.values.hook_displacement = snapshot.hook_displacement;

@@ -29,12 +29,28 @@ fn display_unit(unit: &str) -> &'static str {
     }
 }
 
-fn head<T>(xml: &mut String, v: &Variable<T>) {
+/// Where the ModelVariables list stands: the 1-based index of the next variable, and the
+/// indices of the outputs so far (for ModelStructure).
+#[derive(Default)]
+struct Listing {
+    xml: String,
+    count: usize,
+    outputs: Vec<usize>,
+}
+
+/// Opens a ScalarVariable element; `continuous` is false for non-Real types.
+fn head<T>(listing: &mut Listing, v: &Variable<T>, continuous: bool) {
+    listing.count += 1;
+    let time = if continuous { "continuous" } else { "discrete" };
     let (variability, initial) = match v.causality {
         Causality::Parameter => ("fixed", " initial=\"exact\""),
-        Causality::Input => ("continuous", ""),
-        Causality::Output => ("continuous", " initial=\"calculated\""),
+        Causality::Input => (time, ""),
+        Causality::Output => {
+            listing.outputs.push(listing.count);
+            (time, " initial=\"calculated\"")
+        }
     };
+    let xml = &mut listing.xml;
     writeln!(
         xml,
         "    <ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"{} description=\"{}\">",
@@ -52,8 +68,6 @@ fn head<T>(xml: &mut String, v: &Variable<T>) {
 pub fn model_description_xml() -> String {
     let defaults = Values::default();
     let mut xml = String::new();
-    let mut index = 0usize;
-    let mut outputs = Vec::new();
     xml += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     write!(
         xml,
@@ -112,52 +126,53 @@ pub fn model_description_xml() -> String {
     xml += "  </TypeDefinitions>\n";
     xml += "  <DefaultExperiment startTime=\"0\" stopTime=\"60\" stepSize=\"0.01\"/>\n";
     xml += "  <ModelVariables>\n";
+    let mut l = Listing {
+        xml,
+        ..Default::default()
+    };
     for v in REALS {
-        index += 1;
-        head(&mut xml, v);
+        head(&mut l, v, true);
         let start = if v.causality == Causality::Output {
             String::new()
         } else {
             format!(" start=\"{:?}\"", (v.get)(&defaults))
         };
-        writeln!(
-            xml,
-            "      <Real{} unit=\"{}\"{start}/>",
-            display_unit(v.unit),
-            v.unit
-        )
-        .expect("String");
-        xml += "    </ScalarVariable>\n";
-        if v.causality == Causality::Output {
-            outputs.push(index);
-        }
+        let (declared, unit) = (display_unit(v.unit), v.unit);
+        writeln!(l.xml, "      <Real{declared} unit=\"{unit}\"{start}/>").expect("String");
+        l.xml += "    </ScalarVariable>\n";
     }
     for v in INTEGERS {
-        head(&mut xml, v);
+        head(&mut l, v, false);
+        let (declared, start) = (v.unit, (v.get)(&defaults));
         writeln!(
-            xml,
-            "      <Enumeration declaredType=\"{}\" start=\"{}\"/>",
-            v.unit,
-            (v.get)(&defaults)
+            l.xml,
+            "      <Enumeration declaredType=\"{declared}\" start=\"{start}\"/>"
         )
         .expect("String");
-        xml += "    </ScalarVariable>\n";
+        l.xml += "    </ScalarVariable>\n";
     }
     for v in BOOLEANS {
-        head(&mut xml, v);
-        writeln!(xml, "      <Boolean start=\"{}\"/>", (v.get)(&defaults)).expect("String");
-        xml += "    </ScalarVariable>\n";
+        head(&mut l, v, false);
+        writeln!(l.xml, "      <Boolean start=\"{}\"/>", (v.get)(&defaults)).expect("String");
+        l.xml += "    </ScalarVariable>\n";
     }
     for v in STRINGS {
-        head(&mut xml, v);
-        writeln!(
-            xml,
-            "      <String start=\"{}\"/>",
-            escape(&(v.get)(&defaults))
-        )
-        .expect("String");
-        xml += "    </ScalarVariable>\n";
+        head(&mut l, v, false);
+        if v.causality == Causality::Output {
+            l.xml += "      <String/>\n";
+        } else {
+            writeln!(
+                l.xml,
+                "      <String start=\"{}\"/>",
+                escape(&(v.get)(&defaults))
+            )
+            .expect("String");
+        }
+        l.xml += "    </ScalarVariable>\n";
     }
+    let Listing {
+        mut xml, outputs, ..
+    } = l;
     xml += "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
     for i in &outputs {
         writeln!(xml, "      <Unknown index=\"{i}\" dependencies=\"\"/>").expect("String");

@@ -19,6 +19,8 @@ pub struct Values {
     pub wob: f64,
     /// Outputs at the current time.
     pub outputs: Outputs,
+    /// Friction state per node, hook to bit: `S` stick, `U` sliding up, `D` sliding down.
+    pub friction_states: String,
 }
 
 /// Causality of a variable.
@@ -489,6 +491,15 @@ pub static STRINGS: &[Variable<String>] = &[
             v.config.string.string_file = to_path(x);
             Ok(())
         }),
+    },
+    Variable {
+        name: "friction_states",
+        vr: 410,
+        causality: Causality::Output,
+        unit: "",
+        description: "Friction state of every node from the hook to the bit: S stick, U sliding up, D sliding down (nodes are equally spaced within each pipe section)",
+        get: |v| v.friction_states.clone(),
+        set: None,
     },
 ];
 

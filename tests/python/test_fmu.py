@@ -300,3 +300,14 @@ def test_null_pointers_are_refused(unzipped, md):
     out = (c_double * 1)()
     assert fmu.fmi2GetReal(fmu.component, vrs, 1, out) == 0 and out[0] > 0
     fmu.freeInstance()
+
+
+def test_friction_states_output_lists_every_node(unzipped, md):
+    fmu = slave(unzipped, md)
+    start(fmu, md)
+    states = fmu.getString([vr(md, "friction_states")])[0].decode()
+    assert states == "S" * 301, "at rest every node of the 9 m mesh sticks"
+    run_steps(fmu, md, 300)
+    states = fmu.getString([vr(md, "friction_states")])[0].decode()
+    assert len(states) == 301 and set(states) <= set("SUD") and "U" in states
+    fmu.freeInstance()
