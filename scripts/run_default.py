@@ -21,7 +21,7 @@ DISTANCE, START, DURATION, RAMP, STOP, STEP = -10.0, 5.0, 20.0, 2.0, 60.0, 0.01
 
 
 def hook(t):
-    return trapezoidal(t, DISTANCE, START, DURATION, RAMP)
+    return trapezoidal(t, DISTANCE, START, DURATION, RAMP)[0]
 
 
 def main():

@@ -130,3 +130,31 @@ fn bad_survey_row_names_survey_line_and_column() {
         "{err}"
     );
 }
+
+#[test]
+fn every_shipped_scenario_loads() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
+    let mut files = Vec::new();
+    for dir in [root.to_string(), format!("{root}/calibrated")] {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "toml") {
+                files.push(path);
+            }
+        }
+    }
+    assert!(
+        files.len() >= 13 + 15,
+        "paper and calibrated scenarios: {}",
+        files.len()
+    );
+    for path in files {
+        let out = dtd().arg("static").arg(&path).output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}: {}",
+            path.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}

@@ -103,7 +103,7 @@ def dtd_run(tmp_path, interpolation, duration):
 
 def trip_signal(t):
     """The scenario's trapezoidal hook profile."""
-    return trapezoidal(t, -5.0, 1.0, 10.0, 2.0)
+    return trapezoidal(t, -5.0, 1.0, 10.0, 2.0)[0]
 
 
 def test_validate_fmu_finds_no_problems():
