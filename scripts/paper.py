@@ -239,6 +239,10 @@ def drilling_runs(fmu, cal, numbers):
             ax.plot(r.time, kn(r["hook_load"] + offsets[name]), style, lw=0.8, label=f"calibration {name}{extra}")
         if case in PAPER:
             ax.axhline(kn(PAPER[case]), color="k", ls="--", label=f"paper: about {kn(PAPER[case]):.0f} kN")
+        lo, hi = ax.get_ylim()
+        if hi - lo < 80.0:  # keep a sense of scale: ±2 kN of wave noise is not a swing
+            middle = 0.5 * (lo + hi)
+            ax.set_ylim(middle - 40.0, middle + 40.0)
         hook_load_axes(ax, f"Fig. {15 + k}: sliding drilling, ROP 36 m/h, {title}")
         save(fig, f"fig{15 + k:02d}_drilling_{case}.png")
     return sets, offsets
