@@ -201,11 +201,6 @@ impl Simulation {
         self.dt_max
     }
 
-    /// The friction configuration.
-    pub fn friction(&self) -> &FrictionConfig {
-        &self.friction
-    }
-
     /// The current state.
     pub fn state(&self) -> &State {
         &self.state

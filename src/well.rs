@@ -291,11 +291,6 @@ impl Well {
         self.stations.last().expect("validated: >= 2 stations").md
     }
 
-    /// The survey stations.
-    pub fn stations(&self) -> &[Station] {
-        &self.stations
-    }
-
     /// Minimum-curvature geometry at measured depth `md` (clamped to the well).
     pub fn frame_at(&self, md: f64) -> Frame {
         let md = md.clamp(0.0, self.total_depth());
