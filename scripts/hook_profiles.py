@@ -1,4 +1,6 @@
-"""Hook profiles for Python drivers of the FMU: the same formulas as src/scenario.rs.
+"""Hook profiles for Python drivers of the FMU: the same formulas as src/scenario.rs
+(`HookProfile::kinematics`), which drives `dtd run`. They cannot drift apart unnoticed:
+tests/python/test_fmu.py feeds the FMU with these and compares with `dtd run` at 0.1%.
 Each returns displacement [m, + down], velocity [m/s] and acceleration [m/s^2]."""
 
 import numpy as np
