@@ -311,3 +311,51 @@ def test_friction_states_output_lists_every_node(unzipped, md):
     states = fmu.getString([vr(md, "friction_states")])[0].decode()
     assert len(states) == 301 and set(states) <= set("SUD") and "U" in states
     fmu.freeInstance()
+
+
+def test_variable_step_sizes_and_off_grid_times(unzipped, md):
+    # Reference: fixed 0.01 s steps. Variable: the same interval in steps of 0.004, 0.006,
+    # 0.01, 0.0025 ... with the communication point accumulated as t += h (OMSimulator),
+    # which drifts off the FMU's own time by rounding.
+    hook_vr, load_vr = vr(md, "hook_displacement"), vr(md, "hook_load")
+
+    def drive(steps):
+        fmu = slave(unzipped, md)
+        start(fmu, md)
+        t, loads = 0.0, {}
+        for h in steps:
+            u0, u1 = trip_signal(np.array([t, t + h]))
+            fmu.setReal([hook_vr], [u0])
+            fmu.setRealInputDerivatives([hook_vr], [1], [(u1 - u0) / h])
+            fmu.doStep(t, h)
+            t += h
+            loads[round(t, 6)] = fmu.getReal([load_vr])[0]
+        fmu.freeInstance()
+        return loads
+
+    fixed = drive([0.01] * 800)
+    pattern = [0.004, 0.006, 0.0025, 0.0075, 0.01]
+    variable = drive(pattern * 200)
+    common = sorted(set(fixed) & set(variable))
+    assert len(common) >= 150
+    worst = max(abs(variable[t] - fixed[t]) / fixed[t] for t in common)
+    assert worst < 5e-3, worst
+
+
+def test_string_file_from_resources_matches_dtd(tmp_path, unzipped, md):
+    fmu = slave(unzipped, md)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setString([vr(md, "string_file")], ["example_string.csv"])
+    fmu.setInteger([vr(md, "friction_model")], [1])  # static soft string
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    load = fmu.getReal([vr(md, "hook_load")])[0]
+    fmu.freeInstance()
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(
+        'name = "x"\nduration = 1.0\n[model.string]\nstring_file = "%s"\n[hook]\nprofile = "still"\n'
+        % (ROOT / "resources" / "example_string.csv")
+    )
+    out = subprocess.run([str(DTD), "static", str(scenario)], check=True, capture_output=True, text=True).stdout
+    pick_up = float(next(line for line in out.splitlines() if "pick-up" in line).split()[1]) * 1e3
+    assert abs(load - pick_up) < 1e-4 * pick_up, (load, pick_up)
