@@ -1,7 +1,9 @@
 //! The `dtd` command line: runs a scenario into CSV and PNG, and refuses bad files with a
 //! message naming the file, line and field.
 
-use std::path::PathBuf;
+mod common;
+
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn dtd() -> Command {
@@ -9,9 +11,26 @@ fn dtd() -> Command {
 }
 
 fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dtd-cli-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch_dir(&format!("cli-{name}"))
+}
+
+/// Runs `dtd <command> <scenario> --out <out>`: whether it succeeded, and its stderr.
+fn dtd_out(command: &str, scenario: &Path, out: &Path) -> (bool, String) {
+    let result = dtd()
+        .arg(command)
+        .arg(scenario)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&result.stderr).to_string();
+    (result.status.success(), stderr)
+}
+
+/// Checks that `path` holds a PNG image.
+fn assert_png(path: &Path) {
+    let bytes = std::fs::read(path).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG", "{} is a PNG", path.display());
 }
 
 #[test]
@@ -21,16 +40,8 @@ fn run_writes_timeseries_profile_and_plots() {
         env!("CARGO_MANIFEST_DIR"),
         "/scenarios/trip_out_parabolic.toml"
     );
-    let result = dtd()
-        .args(["run", scenario, "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
+    let (ok, stderr) = dtd_out("run", Path::new(scenario), &out);
+    assert!(ok, "{stderr}");
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     let header = csv.lines().next().unwrap();
     assert!(header.starts_with(
@@ -48,10 +59,8 @@ fn run_writes_timeseries_profile_and_plots() {
         "301 nodes of 9 m over 2700 m"
     );
     for png in ["hook_load.png", "profile.png"] {
-        let bytes = std::fs::read(out.join(png)).unwrap();
-        assert_eq!(&bytes[1..4], b"PNG", "{png} is a PNG");
+        assert_png(&out.join(png));
     }
-    let stderr = String::from_utf8_lossy(&result.stderr);
     assert!(stderr.contains("50%"), "progress on stderr: {stderr}");
 }
 
@@ -64,15 +73,8 @@ fn refused_by(command: &str, scenario_text: &str, name: &str) -> String {
     let dir = temp_dir(name);
     let path = dir.join("bad.toml");
     std::fs::write(&path, scenario_text).unwrap();
-    let result = dtd()
-        .args([command])
-        .arg(&path)
-        .arg("--out")
-        .arg(dir.join("out"))
-        .output()
-        .unwrap();
-    assert!(!result.status.success(), "a bad scenario must fail");
-    let stderr = String::from_utf8_lossy(&result.stderr).to_string();
+    let (ok, stderr) = dtd_out(command, &path, &dir.join("out"));
+    assert!(!ok, "a bad scenario must fail");
     assert!(
         stderr.contains(path.to_str().unwrap()),
         "names the file: {stderr}"
@@ -81,6 +83,9 @@ fn refused_by(command: &str, scenario_text: &str, name: &str) -> String {
 }
 
 const GOOD_HEAD: &str = "name = \"x\"\nduration = 1.0\n";
+
+/// A scenario in the well of the survey `survey.csv` beside it.
+const SURVEY_SCENARIO: &str = "name = \"x\"\nduration = 1.0\n[model.well]\nsurvey_file = \"survey.csv\"\n[hook]\nprofile = \"still\"\n";
 
 #[test]
 fn bad_type_names_file_line_and_field() {
@@ -116,20 +121,10 @@ fn unknown_field_is_refused() {
 fn bad_survey_row_names_survey_line_and_column() {
     let dir = temp_dir("survey");
     std::fs::write(dir.join("survey.csv"), "md,inc,azi\n0,0,0\n500,abc,0\n").unwrap();
-    let text = format!(
-        "{GOOD_HEAD}[model.well]\nsurvey_file = \"survey.csv\"\n[hook]\nprofile = \"still\"\n"
-    );
     let path = dir.join("s.toml");
-    std::fs::write(&path, text).unwrap();
-    let result = dtd()
-        .arg("run")
-        .arg(&path)
-        .arg("--out")
-        .arg(dir.join("out"))
-        .output()
-        .unwrap();
-    assert!(!result.status.success());
-    let err = String::from_utf8_lossy(&result.stderr);
+    std::fs::write(&path, SURVEY_SCENARIO).unwrap();
+    let (ok, err) = dtd_out("run", &path, &dir.join("out"));
+    assert!(!ok);
     assert!(
         err.contains("survey.csv:3") && err.contains("`inc`"),
         "{err}"
@@ -179,11 +174,9 @@ fn refused_with_files(name: &str, scenario_text: &str, files: &[(&str, &str)]) -
     err
 }
 
+/// Runs `dtd static` on [`SURVEY_SCENARIO`] with `survey` as its survey; the error text.
 fn survey_scenario(survey: &str, name: &str) -> String {
-    let text = format!(
-        "{GOOD_HEAD}[model.well]\nsurvey_file = \"survey.csv\"\n[hook]\nprofile = \"still\"\n"
-    );
-    refused_with_files(name, &text, &[("survey.csv", survey)])
+    refused_with_files(name, SURVEY_SCENARIO, &[("survey.csv", survey)])
 }
 
 #[test]
@@ -345,10 +338,7 @@ fn devices_and_oversized_files_are_not_read() {
         "{err}"
     );
     let big = format!("md,inc,az\n{}", "# padding\n".repeat(2 << 20));
-    let text = format!(
-        "{GOOD_HEAD}[model.well]\nsurvey_file = \"survey.csv\"\n[hook]\nprofile = \"still\"\n"
-    );
-    let err = refused_with_files("big", &text, &[("survey.csv", &big)]);
+    let err = survey_scenario(&big, "big");
     assert!(
         err.contains("survey.csv") && err.contains("more than the 16777216"),
         "{err}"
@@ -368,25 +358,14 @@ fn rig_writes_timeseries_and_plot() {
         .replace("duration = 15.0", "duration = 2.0");
     let scenario = out.join("short.toml");
     std::fs::write(&scenario, text).unwrap();
-    let result = dtd()
-        .arg("rig")
-        .arg(&scenario)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
+    let (ok, stderr) = dtd_out("rig", &scenario, &out);
+    assert!(ok, "{stderr}");
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     assert!(csv.lines().next().unwrap().starts_with(
         "time,hook_load,measured_hook_load,fast_line_tension,dead_line_tension,hook_displacement"
     ));
     assert_eq!(csv.lines().count(), 1 + 401, "t = 0 and 400 steps of 5 ms");
-    let bytes = std::fs::read(out.join("rig.png")).unwrap();
-    assert_eq!(&bytes[1..4], b"PNG");
+    assert_png(&out.join("rig.png"));
 }
 
 #[test]
@@ -447,16 +426,8 @@ fn turning_scenario_writes_torque_columns_and_plot() {
         env!("CARGO_MANIFEST_DIR"),
         "/scenarios/rotation/trip_out_rotating.toml"
     );
-    let result = dtd()
-        .args(["run", scenario, "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
+    let (ok, stderr) = dtd_out("run", Path::new(scenario), &out);
+    assert!(ok, "{stderr}");
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     let last: Vec<f64> = csv
@@ -477,8 +448,7 @@ fn turning_scenario_writes_torque_columns_and_plot() {
             .unwrap()
             .contains(",torque,rotary_speed,friction_moment,")
     );
-    let bytes = std::fs::read(out.join("torque.png")).unwrap();
-    assert_eq!(&bytes[1..4], b"PNG");
+    assert_png(&out.join("torque.png"));
     let text = dtd().arg("static").arg(scenario).output().unwrap();
     assert!(String::from_utf8_lossy(&text.stdout).contains("rotating surface torque"));
 }
@@ -492,15 +462,8 @@ fn suspicious_values_run_with_a_warning_naming_file_and_line() {
         "name = \"x\"\nduration = 0.1\n[model.friction]\nmu_static = 1.3\nmu_dynamic = 1.2\n[hook]\nprofile = \"still\"\n",
     )
     .unwrap();
-    let result = dtd()
-        .arg("run")
-        .arg(&path)
-        .arg("--out")
-        .arg(dir.join("out"))
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&result.stderr);
-    assert!(result.status.success(), "{stderr}");
+    let (ok, stderr) = dtd_out("run", &path, &dir.join("out"));
+    assert!(ok, "{stderr}");
     for (line, name) in [(4, "mu_static = 1.3"), (5, "mu_dynamic = 1.2")] {
         assert!(
             stderr.contains(&format!(

@@ -2,35 +2,15 @@
 //! (issue 9). Each test says in a comment which independent result it compares with.
 #![allow(clippy::field_reassign_with_default)]
 
+mod common;
+
 use std::path::Path;
 
+use common::{build, buoyed_weight, rig_scenario, run, vertical};
 use dynamic_torque_drag::bit::{BitConfig, BitModel};
-use dynamic_torque_drag::fluid::GRAVITY_M_S2;
 use dynamic_torque_drag::models::{StaticMode, static_hook_load};
 use dynamic_torque_drag::rig::{RigFile, RigSample};
-use dynamic_torque_drag::well::WellConfig;
-use dynamic_torque_drag::{FrictionModel, ModelConfig, Simulation, StepInput};
-
-fn vertical(length: f64) -> ModelConfig {
-    let mut c = ModelConfig::default();
-    c.well = WellConfig {
-        kop_depth: length,
-        final_inclination: 0.0,
-        total_depth: length,
-        ..WellConfig::default()
-    };
-    c
-}
-
-fn build(c: &ModelConfig, wob: f64) -> Simulation {
-    c.build(Path::new("."), wob).expect("valid model")
-}
-
-/// Buoyed weight of the default pipe hanging `length` metres [N].
-fn buoyed_weight(c: &ModelConfig, length: f64) -> f64 {
-    let pipe = &c.string.sections[0];
-    pipe.linear_mass * (1.0 - c.fluid.mud_density / c.string.steel_density) * GRAVITY_M_S2 * length
-}
+use dynamic_torque_drag::{FrictionModel, ModelConfig, StepInput};
 
 // Compared with: the force balance of a vertical string (no wall contact) pulled at the
 // bit: hook load = buoyed weight + pull.
@@ -40,7 +20,7 @@ fn negative_prescribed_wob_pulls_on_a_stuck_bit() {
     let c = vertical(length);
     let pull = 50e3;
     let mut sim = build(&c, -pull);
-    let expected = buoyed_weight(&c, length) + pull;
+    let expected = buoyed_weight(&c, &c.string.sections[0]) * length + pull;
     let at_start = sim.outputs().hook_load;
     assert!(
         (at_start - expected).abs() / expected < 1e-3,
@@ -74,7 +54,7 @@ fn rounding_below_zero_wob_never_ends_a_run() {
         };
         sim.advance(0.01, &input).expect("rounding is accepted");
     }
-    let expected = buoyed_weight(&c, length);
+    let expected = buoyed_weight(&c, &c.string.sections[0]) * length;
     let load = sim.outputs().hook_load;
     assert!(
         (load - expected).abs() / expected < 1e-3,
@@ -90,27 +70,6 @@ fn on_bottom(mut c: ModelConfig, bit: BitConfig) -> ModelConfig {
         ..bit
     };
     c
-}
-
-/// Runs `sim` for `duration` in steps of `h` with the hook at `hook(t)` (velocity given).
-fn run(
-    sim: &mut Simulation,
-    duration: f64,
-    h: f64,
-    hook: impl Fn(f64) -> f64,
-    mut sample: impl FnMut(&Simulation),
-) {
-    let t0 = sim.outputs().time;
-    for k in 0..(duration / h).round() as usize {
-        let t = t0 + k as f64 * h;
-        let input = StepInput {
-            hook_displacement: hook(t),
-            hook_velocity: Some((hook(t + h) - hook(t)) / h),
-            ..Default::default()
-        };
-        sim.advance(h, &input).expect("step");
-        sample(sim);
-    }
 }
 
 // Compared with: the statics of a vertical string lowered by δ past the tag: the string
@@ -132,13 +91,14 @@ fn tagging_bottom_from_above_builds_the_wob_of_string_and_rock_in_series() {
     );
     let mut sim = build(&c, 0.0);
     let compliance: f64 = sim.mesh().seg_stiffness.iter().map(|k| 1.0 / k).sum();
-    let weight = buoyed_weight(&c, length);
+    let weight = buoyed_weight(&c, &c.string.sections[0]) * length;
     let delta = 0.1;
     let (mut tagged_at, mut free_before_tag) = (None, true);
     run(
         &mut sim,
         30.0,
         0.01,
+        0.0,
         |t| (0.1 * t).min(offset + delta),
         |s| {
             let o = s.outputs();
@@ -200,6 +160,7 @@ fn steady_drilling_rop_equals_the_drilling_law_at_the_downhole_wob_and_bit_speed
         &mut sim,
         duration,
         0.01,
+        0.0,
         |t| v * t,
         |s| {
             if s.outputs().time > duration - 20.0 {
@@ -276,10 +237,7 @@ fn mean_after(series: &[RigSample], from: f64, f: fn(&RigSample) -> f64) -> f64 
 /// Runs a rig scenario of `scenarios/rig/`, optionally with the top drive at (rpm, ROP
 /// limit m/s).
 fn rig_run(name: &str, turning: Option<(f64, f64)>) -> (RigFile, Vec<RigSample>) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios/rig")
-        .join(name);
-    let mut file = RigFile::load(&path).expect("valid scenario");
+    let mut file = rig_scenario(name);
     if let Some((rpm, rop_limit)) = turning {
         file.scenario.driller.rotary_speed_rpm = vec![[0.0, rpm]];
         file.scenario.drawworks.rop_limit = rop_limit;

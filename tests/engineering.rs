@@ -3,29 +3,20 @@
 //! displaced volume. Each test says what independent result it compares with.
 #![allow(clippy::field_reassign_with_default)]
 
+mod common;
+
 use std::path::{Path, PathBuf};
+
+use common::{build, run, scratch_dir, static_loads};
 
 use dynamic_torque_drag::fluid::GRAVITY_M_S2;
 use dynamic_torque_drag::integrity::Buckling;
-use dynamic_torque_drag::models::{StaticMode, static_hook_load};
 use dynamic_torque_drag::well::WellConfig;
 use dynamic_torque_drag::{Error, FrictionModel, InitialFriction, ModelConfig, StepInput};
 
-const MODES: [StaticMode; 3] = [
-    StaticMode::PickUp,
-    StaticMode::SlackOff,
-    StaticMode::Rotating,
-];
-
-fn static_loads(c: &ModelConfig, wob: f64) -> [f64; 3] {
-    let mesh = c.mesh(Path::new(".")).expect("valid model");
-    MODES.map(|mode| static_hook_load(&mesh, mode, wob))
-}
-
 /// A straight hole at `inclination_deg` from the surface to `md` [m], as a survey CSV.
 fn straight_survey(tag: &str, inclination_deg: f64, md: f64) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dtd-engineering-{}-{tag}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir(&format!("engineering-{tag}"));
     let path = dir.join("survey.csv");
     std::fs::write(
         &path,
@@ -69,7 +60,7 @@ fn short_string_in_paper_well_equals_string_in_well_cut_at_bit() {
         "{rotating} vs {}",
         w * tvd
     );
-    let start = |c: &ModelConfig| c.build(Path::new("."), 0.0).unwrap().outputs().hook_load;
+    let start = |c: &ModelConfig| build(c, 0.0).outputs().hook_load;
     assert!((start(&hanging) - start(&cut)).abs() < 1e-9 * start(&cut));
 }
 
@@ -126,7 +117,7 @@ fn shoe_at_zero_is_the_single_factor() {
     }
     // The dynamic model too: the same 2 s of a trip out, node for node.
     let trip = |c: &ModelConfig| {
-        let mut sim = c.build(Path::new("."), 0.0).unwrap();
+        let mut sim = build(c, 0.0);
         for k in 1..=200 {
             sim.advance(
                 0.01,
@@ -191,23 +182,17 @@ fn rigid_and_elastic_models_use_the_interval_factors() {
     c.friction.initial = InitialFriction::PickUp;
     for model in [FrictionModel::Rigid, FrictionModel::ElasticKarnopp] {
         c.friction.model = model;
-        let mut sim = c.build(Path::new("."), 0.0).unwrap();
+        let mut sim = build(&c, 0.0);
         let (speed, h) = (-0.05, 0.01);
-        let (mut sum, mut count) = (0.0, 0);
-        for k in 0..3000 {
-            let t = k as f64 * h;
-            let hook = |t: f64| speed * (t - 1.0 + (-t).exp());
-            let input = StepInput {
-                hook_displacement: hook(t),
-                hook_velocity: Some((hook(t + h) - hook(t)) / h),
-                ..Default::default()
-            };
-            sim.advance(h, &input).unwrap();
+        let (mut sum, mut count, mut k) = (0.0, 0, 0);
+        let hook = |t: f64| speed * (t - 1.0 + (-t).exp());
+        run(&mut sim, 3000.0 * h, h, 0.0, hook, |s| {
             if k >= 2600 {
-                sum += sim.outputs().hook_load;
+                sum += s.outputs().hook_load;
                 count += 1;
             }
-        }
+            k += 1;
+        });
         let mean = sum / count as f64;
         assert!(
             (mean - pick_up).abs() < 0.005 * pick_up,
@@ -328,7 +313,7 @@ fn build_section_critical_load_matches_closed_form() {
 fn paper_slack_off_case_buckles_first_above_the_kick_off() {
     let mut c = ModelConfig::default();
     c.friction.initial = InitialFriction::SlackOff;
-    let sim = c.build(Path::new("."), 100e3).unwrap();
+    let sim = build(&c, 100e3);
     let o = sim.outputs();
     let last_vertical = sim
         .mesh()
@@ -356,7 +341,7 @@ fn paper_slack_off_case_buckles_first_above_the_kick_off() {
         }
     }
     // Picking up, the whole string is in tension: no buckling.
-    let pick_up = ModelConfig::default().build(Path::new("."), 0.0).unwrap();
+    let pick_up = build(&ModelConfig::default(), 0.0);
     assert_eq!(pick_up.outputs().helically_buckled, 0);
     assert!(pick_up.outputs().buckling_margin_min > 0.0);
 }
@@ -403,7 +388,7 @@ fn von_mises_matches_textbook_cases() {
 #[test]
 fn utilisation_of_a_hand_worked_node() {
     let c = ModelConfig::default();
-    let sim = c.build(Path::new("."), 0.0).unwrap();
+    let sim = build(&c, 0.0);
     let profile = sim.profile();
     let p = &c.string.sections[0];
     let node = profile.md.iter().position(|&md| md > 1200.0).unwrap();
@@ -428,6 +413,6 @@ fn utilisation_of_a_hand_worked_node() {
     // A lower grade is more utilised by the same loads.
     let mut e75 = c.clone();
     e75.string.yield_strength = 75_000.0 * 6894.757;
-    let weaker = e75.build(Path::new("."), 0.0).unwrap();
+    let weaker = build(&e75, 0.0);
     assert!((weaker.outputs().max_utilisation - worst * 105.0 / 75.0).abs() < 1e-9);
 }

@@ -19,6 +19,8 @@
 //! A case that the model accepts is stepped only when its work (steps × nodes) is small:
 //! how long a legal simulation runs is not a property of the readers.
 
+mod common;
+
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::{Cell, RefCell};
 use std::ffi::{CString, c_char, c_uint, c_void};
@@ -708,9 +710,7 @@ fn replay() -> Option<(String, u64)> {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dtd-fuzz-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch_dir(&format!("fuzz-{name}"))
 }
 
 fn fuzz(target: usize) {

@@ -7,30 +7,24 @@
 //! effective force.
 #![allow(clippy::field_reassign_with_default)]
 
+mod common;
+
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use std::path::Path;
 
+use common::{build, frictionless, vertical};
 use dynamic_torque_drag::fluid::{Fluid, GRAVITY_M_S2};
 use dynamic_torque_drag::models::{StaticMode, static_hook_load};
 use dynamic_torque_drag::well::WellConfig;
-use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig, Simulation, StepInput};
+use dynamic_torque_drag::{FrictionModel, ModelConfig, Simulation, StepInput};
 
 const G: f64 = GRAVITY_M_S2;
 
 /// The paper's string (5-in pipe, 1.1 sg, PV 20 mPa·s, YP 3 Pa, 8.5-in hole), frictionless,
 /// in a vertical hole `length` deep. The free body is a plain tube (no tool joints), whose
 /// displaced volume is its body area A_s: steel density m / A_s (SPEC §9).
-fn vertical(length: f64) -> ModelConfig {
-    let mut c = ModelConfig::default();
-    c.well = WellConfig {
-        kop_depth: length,
-        final_inclination: 0.0,
-        total_depth: length,
-        ..WellConfig::default()
-    };
-    c.friction.mu_static = 0.0;
-    c.friction.mu_dynamic = 0.0;
-    c.friction.initial = InitialFriction::None;
+fn vertical_tube(length: f64) -> ModelConfig {
+    let mut c = frictionless(vertical(length));
     let pipe = &c.string.sections[0];
     c.string.steel_density = pipe.linear_mass / pipe.steel_area();
     c
@@ -46,10 +40,6 @@ fn with_rate(c: &ModelConfig, q: f64) -> ModelConfig {
     let mut c = c.clone();
     c.fluid.pump_rate = q;
     c
-}
-
-fn build(c: &ModelConfig) -> Simulation {
-    c.build(Path::new("."), 0.0).expect("valid model")
 }
 
 /// Pressures and forces of the free body, from the geometry and fluid.rs's flows.
@@ -138,7 +128,7 @@ fn settle_elastic(c: &ModelConfig, q: f64) -> Simulation {
     let mut c = c.clone();
     c.friction.model = FrictionModel::ElasticConstant;
     c.fluid.pipe_drag_coefficient = 100.0;
-    let mut sim = build(&c);
+    let mut sim = build(&c, 0.0);
     sim.set_pump_rate(q).expect("valid rate");
     for _ in 0..1000 {
         sim.advance(0.01, &StepInput::ramp_to(0.0, 0.0)).unwrap();
@@ -175,7 +165,7 @@ fn assert_profile(sim: &Simulation, c: &ModelConfig, body: &FreeBody, tolerance:
 #[test]
 fn vertical_string_hook_load_matches_free_body_in_every_flow_regime() {
     let length = 2700.0;
-    let base = vertical(length);
+    let base = vertical_tube(length);
     let pipe = &base.string.sections[0];
     let regime = |re: f64| match re {
         r if r <= 2000.0 => 0,
@@ -209,7 +199,7 @@ fn vertical_string_hook_load_matches_free_body_in_every_flow_regime() {
         for model in [FrictionModel::Static, FrictionModel::Rigid] {
             let mut cm = c.clone();
             cm.friction.model = model;
-            let sim = build(&cm);
+            let sim = build(&cm, 0.0);
             let out = sim.outputs();
             assert_close(
                 &format!("{model:?}, q = {q}"),
@@ -257,9 +247,9 @@ fn vertical_string_hook_load_matches_free_body_in_every_flow_regime() {
 // bottom face about −3 kN, so the hook load rises by about +21 kN (not +64 kN).
 #[test]
 fn pumps_on_rise_at_25_l_per_s_is_about_21_kn() {
-    let c = vertical(2700.0);
-    let off = build(&c).outputs().hook_load;
-    let on = build(&with_rate(&c, 0.025)).outputs().hook_load;
+    let c = vertical_tube(2700.0);
+    let off = build(&c, 0.0).outputs().hook_load;
+    let on = build(&with_rate(&c, 0.025), 0.0).outputs().hook_load;
     let rise = on - off;
     assert!((19e3..23e3).contains(&rise), "rise {rise} N");
 }
@@ -271,10 +261,10 @@ fn pumps_on_rise_at_25_l_per_s_is_about_21_kn() {
 #[test]
 fn pumps_off_limit() {
     let length = 2700.0;
-    let c = vertical(length);
+    let c = vertical_tube(length);
     let pipe = &c.string.sections[0];
     let buoyed = (pipe.linear_mass - c.fluid.mud_density * pipe.steel_area()) * G * length;
-    let out = *build(&c).outputs();
+    let out = *build(&c, 0.0).outputs();
     assert_close("pumps off", out.hook_load, buoyed, 1e-6 * buoyed);
     assert_eq!(out.standpipe_pressure, 0.0);
     assert_close(
@@ -285,7 +275,7 @@ fn pumps_off_limit() {
     );
     let mut newtonian = c.clone();
     newtonian.fluid.yield_point = 0.0;
-    let rise = |q: f64| build(&with_rate(&newtonian, q)).outputs().hook_load - buoyed;
+    let rise = |q: f64| build(&with_rate(&newtonian, q), 0.0).outputs().hook_load - buoyed;
     let (r1, r2) = (rise(1e-4), rise(2e-4));
     assert!(r1.abs() < 50.0, "rise at 0.1 L/s: {r1} N");
     assert!((r2 / r1 - 2.0).abs() < 1e-6, "laminar rise ∝ q: {r1} {r2}");
@@ -299,11 +289,11 @@ fn pumps_off_limit() {
 // Δs²/(8 R): together Δs²/(6 R) = 0.045 m of TVD, i.e. 485 Pa and about 15 N.
 #[test]
 fn curved_well_frictionless_matches_free_body() {
-    let c = paper_well(vertical(1.0));
+    let c = paper_well(vertical_tube(1.0));
     for q in [0.0, 0.025, 0.04] {
         let cq = with_rate(&c, q);
         let body = free_body(&cq);
-        let sim = build(&cq);
+        let sim = build(&cq, 0.0);
         assert_close(
             &format!("static, q = {q}"),
             sim.outputs().hook_load,
@@ -343,7 +333,7 @@ fn curved_well_frictionless_matches_free_body() {
 // build section in tests/physics.rs.
 #[test]
 fn curved_well_pick_up_with_circulation_matches_integrated_free_body() {
-    let mut c = paper_well(vertical(1.0));
+    let mut c = paper_well(vertical_tube(1.0));
     c.numerics.segment_length = 1.0;
     let mu = 0.2;
     for (q, nozzles) in [
@@ -414,11 +404,11 @@ fn integrate_pick_up(c: &ModelConfig, mu: f64) -> f64 {
 fn bit_nozzles_add_pressure_drop_and_pump_open_force() {
     let length = 2700.0;
     let nozzles = 3.0 * FRAC_PI_4 * 0.5_f64.powi(2) * 6.4516e-4;
-    let mut c = with_rate(&vertical(length), 0.025);
-    let open = build(&c).outputs().hook_load;
+    let mut c = with_rate(&vertical_tube(length), 0.025);
+    let open = build(&c, 0.0).outputs().hook_load;
     c.fluid.bit_nozzle_area = nozzles;
     let body = free_body(&c);
-    let out = *build(&c).outputs();
+    let out = *build(&c, 0.0).outputs();
     let a_i = FRAC_PI_4 * c.string.sections[0].id.powi(2);
     let drop = 1100.0 * 0.025f64.powi(2) / (2.0 * 0.95 * 0.95 * nozzles * nozzles);
     let pump_open = drop * a_i - 1100.0 * 0.025 * (0.025 / nozzles - 0.025 / a_i);
@@ -438,8 +428,8 @@ fn bit_nozzles_add_pressure_drop_and_pump_open_force() {
 // switched on gives back the pumps-off outputs (masters roll back across a pump change).
 #[test]
 fn restored_state_restores_the_pump_rate() {
-    let c = vertical(2700.0);
-    let mut sim = build(&c);
+    let c = vertical_tube(2700.0);
+    let mut sim = build(&c, 0.0);
     let saved = sim.state().clone();
     let off = *sim.outputs();
     sim.set_pump_rate(0.025).unwrap();

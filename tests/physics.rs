@@ -2,78 +2,21 @@
 //! says in a comment what it compares with.
 #![allow(clippy::field_reassign_with_default)]
 
-use std::f64::consts::{FRAC_PI_2, PI};
+mod common;
+
+use std::f64::consts::FRAC_PI_2;
 use std::path::Path;
+
+use common::{
+    Mean, Period, build, buoyed_weight, frictionless, run, scratch_dir, smooth_motion, vertical,
+    wave_speed,
+};
 
 use dynamic_torque_drag::drillstring::{INCH_M, Section};
 use dynamic_torque_drag::fluid::{Fluid, GRAVITY_M_S2};
 use dynamic_torque_drag::models::{StaticMode, rigid_string_forces, static_hook_load};
 use dynamic_torque_drag::well::{Well, WellConfig};
-use dynamic_torque_drag::{
-    Error, FrictionModel, InitialFriction, ModelConfig, Simulation, StepInput,
-};
-
-fn vertical(length: f64) -> ModelConfig {
-    let mut c = ModelConfig::default();
-    c.well = WellConfig {
-        kop_depth: length,
-        final_inclination: 0.0,
-        total_depth: length,
-        ..WellConfig::default()
-    };
-    c
-}
-
-fn frictionless(mut c: ModelConfig) -> ModelConfig {
-    c.friction.mu_static = 0.0;
-    c.friction.mu_dynamic = 0.0;
-    c.friction.initial = InitialFriction::None;
-    c
-}
-
-fn build(c: &ModelConfig, wob: f64) -> Simulation {
-    c.build(Path::new("."), wob).expect("valid model")
-}
-
-fn wave_speed(s: &Section) -> f64 {
-    (s.young_modulus * s.steel_area() / s.linear_mass).sqrt()
-}
-
-/// Runs `sim` for `duration` with the hook moving at `velocity(t)` (piecewise linear per
-/// step `h`), calling `sample` after every step.
-fn run(
-    sim: &mut Simulation,
-    duration: f64,
-    h: f64,
-    wob: f64,
-    hook: impl Fn(f64) -> f64,
-    mut sample: impl FnMut(&Simulation),
-) {
-    let steps = (duration / h).round() as usize;
-    for k in 0..steps {
-        let t = k as f64 * h;
-        let (u0, u1) = (hook(t), hook(t + h));
-        let input = StepInput {
-            hook_displacement: u0,
-            hook_velocity: Some((u1 - u0) / h),
-            wob,
-            ..Default::default()
-        };
-        sim.advance(h, &input).expect("step");
-        sample(sim);
-    }
-}
-
-/// Smooth start: velocity rises as a half-cosine to `v` over `ramp` seconds.
-fn smooth_motion(v: f64, ramp: f64) -> impl Fn(f64) -> f64 {
-    move |t: f64| {
-        if t < ramp {
-            v * (t / 2.0 - ramp / (2.0 * PI) * (PI * t / ramp).sin())
-        } else {
-            v * (ramp / 2.0 + (t - ramp))
-        }
-    }
-}
+use dynamic_torque_drag::{Error, FrictionModel, InitialFriction, ModelConfig};
 
 // Compared with: d'Alembert — a disturbance at the top of a bar reaches the far end after
 // L/c, c = sqrt(EA/ρA).
@@ -119,19 +62,12 @@ fn fixed_free_string_rings_at_four_l_over_c() {
     let lift = 0.01;
     let (ramp, h) = (0.02, 2e-4);
     let hook = move |t: f64| if t < ramp { lift * t / ramp } else { lift };
-    let mut crossings = Vec::new();
-    let mut previous = 0.0;
+    let mut ringing = Period::new(ramp, h);
     run(&mut sim, ramp + 6.2 * period, h, 0.0, hook, |s| {
         let o = s.outputs();
-        let x = o.bit_displacement - lift;
-        if o.time > ramp && previous < 0.0 && x >= 0.0 {
-            // Linear interpolation of the upward zero crossing.
-            crossings.push(o.time - h * x / (x - previous));
-        }
-        previous = x;
+        ringing.sample(o.time, o.bit_displacement - lift);
     });
-    assert!(crossings.len() >= 5, "only {} crossings", crossings.len());
-    let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    let measured = ringing.measured();
     assert!(
         (measured - period).abs() / period < 0.01,
         "period {measured} s vs 4L/c {period} s"
@@ -144,11 +80,7 @@ fn fixed_free_string_rings_at_four_l_over_c() {
 fn hanging_hook_load_equals_buoyed_weight() {
     let length = 2000.0;
     let c = vertical(length);
-    let pipe = &c.string.sections[0];
-    let expected = pipe.linear_mass
-        * (1.0 - c.fluid.mud_density / c.string.steel_density)
-        * GRAVITY_M_S2
-        * length;
+    let expected = buoyed_weight(&c, &c.string.sections[0]) * length;
     let mut sim = build(&c, 0.0);
     let at_rest = sim.outputs().hook_load;
     assert!(
@@ -166,7 +98,7 @@ fn hanging_hook_load_equals_buoyed_weight() {
 /// Mean hook load over the last `window` seconds of a constant-speed trip at `speed`.
 fn slow_trip_hook_load(c: &ModelConfig, speed: f64, duration: f64, window: f64) -> (f64, f64) {
     let mut sim = build(c, 0.0);
-    let mut sum = (0.0, 0usize);
+    let mut load = Mean::after(duration - window);
     let mut stick = 0.0f64;
     run(
         &mut sim,
@@ -175,14 +107,14 @@ fn slow_trip_hook_load(c: &ModelConfig, speed: f64, duration: f64, window: f64) 
         0.0,
         smooth_motion(speed, 10.0),
         |s| {
-            if s.outputs().time > duration - window {
-                sum.0 += s.outputs().hook_load;
-                sum.1 += 1;
-                stick = stick.max(s.outputs().stick_fraction);
+            let o = s.outputs();
+            load.sample(o.time, o.hook_load);
+            if o.time > duration - window {
+                stick = stick.max(o.stick_fraction);
             }
         },
     );
-    (sum.0 / sum.1 as f64, stick)
+    (load.value(), stick)
 }
 
 // Compared with: the static soft string (Johancsik) — the quasi-static limit of the
@@ -227,21 +159,17 @@ fn steady_sliding_drilling_matches_static_slack_off_with_wob() {
     let expected = static_hook_load(&mesh, StaticMode::SlackOff, wob);
     let rop = 36.0 / 3600.0;
     let mut sim = build(&c, wob);
-    let (duration, mut sum, mut count) = (40.0, 0.0, 0);
+    let duration = 40.0;
+    let mut load = Mean::after(duration - 4.0);
     run(
         &mut sim,
         duration,
         0.01,
         wob,
         |t| rop * t,
-        |s| {
-            if s.outputs().time > duration - 4.0 {
-                sum += s.outputs().hook_load;
-                count += 1;
-            }
-        },
+        |s| load.sample(s.outputs().time, s.outputs().hook_load),
     );
-    let dynamic = sum / count as f64;
+    let dynamic = load.value();
     assert!(
         (dynamic - expected).abs() / expected < 0.01,
         "{dynamic} vs static {expected}"
@@ -318,8 +246,7 @@ fn time_step_above_cfl_is_refused_and_below_runs_stable() {
 // Compared with: the geometry of a circle, k = 1/R, through the minimum-curvature method.
 #[test]
 fn survey_of_circular_arc_gives_curvature_one_over_radius() {
-    let dir = std::env::temp_dir().join(format!("dtd-arc-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("arc");
     let path = dir.join("arc.csv");
     let radius = 500.0;
     let mut text = String::from("md,inclination,azimuth\n0,0,30\n400,0,30\n");

@@ -2,19 +2,13 @@
 //! jump against the wave impedance, the block and tackle at constant hoisting speed, the
 //! pick-up off the slips, and the coupling contract (the string's hook is the block).
 
-use std::path::Path;
+mod common;
 
+use common::{rig_scenario, wave_speed};
 use drawworks::GRAVITY_M_S2;
 use drawworks::tackle::hoisting_efficiency;
 use dynamic_torque_drag::drillstring::Section;
 use dynamic_torque_drag::rig::{RigFile, RigSample};
-
-fn load(name: &str) -> RigFile {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios/rig")
-        .join(name);
-    RigFile::load(&path).unwrap()
-}
 
 fn run(file: &RigFile) -> Vec<RigSample> {
     file.run(|_| {}).unwrap().0
@@ -28,7 +22,7 @@ fn emergency_stop_first_hook_load_jump_is_impedance_times_velocity_change() {
     // are taken against the same run without the brake (superposition), until the first
     // reflection, from the build section at the kick-off depth, returns at 2 KOP/c
     // (0.41 s: the hook has then lost about 0.76 m/s of its 1 m/s).
-    let braked = load("emergency_brake_lowering.toml");
+    let braked = rig_scenario("emergency_brake_lowering.toml");
     let mut unbraked = braked.clone();
     unbraked.scenario.driller.brake_released = vec![[1.0, 1e3]];
     unbraked.scenario.duration = 9.5;
@@ -40,7 +34,7 @@ fn emergency_stop_first_hook_load_jump_is_impedance_times_velocity_change() {
     let ea = pipe.young_modulus * pipe.steel_area();
     let z = (ea * pipe.linear_mass).sqrt();
     assert!((z - 1.43e5).abs() < 1e3, "{z}");
-    let c = (ea / pipe.linear_mass).sqrt();
+    let c = wave_speed(&pipe);
     let kop = braked.scenario.model.well.kop_depth;
     let t_brake = braked.scenario.driller.brake_released[0][1];
     let (first_echo, bit_echo) = (t_brake + 2.0 * kop / c, t_brake + 2.0 * 2700.0 / c);
@@ -84,7 +78,7 @@ fn constant_speed_hoisting_fast_line_tension_is_load_over_n_e_in_the_coupled_run
     // F_fast = (W + m g − m a)/(n E), with a from the sampled hook velocity (a central
     // difference over 20 ms, which resolves the block's 2.7 Hz ringing to about 1 %: 0.1 %
     // of the load, where the inertia term itself reaches 0.4 %).
-    let file = load("pull_stand.toml");
+    let file = rig_scenario("pull_stand.toml");
     let series = run(&file);
     let dw = &file.scenario.drawworks;
     let n = f64::from(dw.lines);
@@ -129,7 +123,7 @@ fn constant_speed_hoisting_fast_line_tension_is_load_over_n_e_in_the_coupled_run
 fn picking_up_off_the_slips_lifts_when_the_line_carries_string_and_block() {
     // While in the slips the hook does not move; the string lifts when the lines pull its
     // static (slack-off) hook load plus the travelling weight, F_fast n E = W + m g.
-    let file = load("pick_up_off_slips.toml");
+    let file = rig_scenario("pick_up_off_slips.toml");
     let series = run(&file);
     let dw = &file.scenario.drawworks;
     let ne = f64::from(dw.lines) * hoisting_efficiency(dw.lines, dw.sheave_efficiency);
@@ -154,7 +148,7 @@ fn picking_up_off_the_slips_lifts_when_the_line_carries_string_and_block() {
 #[test]
 fn the_string_hook_is_the_block() {
     // Coupling contract: the position the string's hook ends at is the drawworks' hook.
-    let mut file = load("run_stand_in.toml");
+    let mut file = rig_scenario("run_stand_in.toml");
     file.scenario.duration = 8.0;
     let (_, rig) = file.run(|_| {}).unwrap();
     let (s, d) = (rig.string.outputs(), rig.drawworks.outputs());

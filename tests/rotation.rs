@@ -2,19 +2,17 @@
 //! issue 8) against independent results. Each test says what it compares with.
 #![allow(clippy::field_reassign_with_default)]
 
+mod common;
+
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_6, PI};
 use std::path::Path;
 
-use dynamic_torque_drag::drillstring::Section;
-use dynamic_torque_drag::fluid::GRAVITY_M_S2;
+use common::{
+    Mean, Period, build, buoyed_weight, frictionless, run_turning, smooth_motion, vertical,
+};
 use dynamic_torque_drag::models::{StaticMode, static_hook_load, static_surface_torque};
 use dynamic_torque_drag::rotation::TopDriveModel;
-use dynamic_torque_drag::well::WellConfig;
-use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig, Simulation, StepInput};
-
-fn build(c: &ModelConfig) -> Simulation {
-    c.build(Path::new("."), 0.0).expect("valid model")
-}
+use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig};
 
 /// Half-cosine ramp from 0 to 1 over `ramp` seconds, then 1.
 fn ramp(t: f64, ramp: f64) -> f64 {
@@ -23,45 +21,6 @@ fn ramp(t: f64, ramp: f64) -> f64 {
     } else {
         1.0
     }
-}
-
-/// Runs `sim` for `duration` in steps `h` with the hook at `hook(t)` and the top drive at
-/// `speed(t)` (both linear within a step), calling `sample` after every step.
-fn run(
-    sim: &mut Simulation,
-    duration: f64,
-    h: f64,
-    hook: impl Fn(f64) -> f64,
-    speed: impl Fn(f64) -> f64,
-    mut sample: impl FnMut(&Simulation),
-) {
-    let start = sim.outputs().time;
-    let steps = (duration / h).round() as usize;
-    for k in 0..steps {
-        let t = start + k as f64 * h;
-        let (u0, u1) = (hook(t), hook(t + h));
-        let (w0, w1) = (speed(t), speed(t + h));
-        let input = StepInput {
-            hook_displacement: u0,
-            hook_velocity: Some((u1 - u0) / h),
-            top_drive_speed: w0,
-            top_drive_acceleration: Some((w1 - w0) / h),
-            ..Default::default()
-        };
-        sim.advance(h, &input).expect("step");
-        sample(sim);
-    }
-}
-
-/// Buoyed weight per length q g of a section in the model's mud [N/m] (SPEC §9: the
-/// displaced volume is the mass over the steel density).
-fn buoyed_weight(c: &ModelConfig, s: &Section) -> f64 {
-    let rho = if c.fluid.enabled {
-        c.fluid.mud_density
-    } else {
-        0.0
-    };
-    s.linear_mass * (1.0 - rho / c.string.steel_density) * GRAVITY_M_S2
 }
 
 /// ∫ N ds of the paper's planar well off bottom with the frictionless tension (SPEC §6):
@@ -83,25 +42,15 @@ fn frictionless_contact_integral(c: &ModelConfig) -> f64 {
 #[test]
 fn frictionless_vertical_string_twists_at_four_l_over_c_t() {
     let length = 1000.0;
-    let mut c = ModelConfig::default();
-    c.well = WellConfig {
-        kop_depth: length,
-        final_inclination: 0.0,
-        total_depth: length,
-        ..WellConfig::default()
-    };
-    c.friction.mu_static = 0.0;
-    c.friction.mu_dynamic = 0.0;
-    c.friction.initial = InitialFriction::None;
+    let mut c = frictionless(vertical(length));
     c.numerics.segment_length = 5.0;
     let pipe = &c.string.sections[0];
     let c_t = (pipe.shear_modulus() * pipe.steel_area() / pipe.linear_mass).sqrt();
     let period = 4.0 * length / c_t;
-    let mut sim = build(&c);
+    let mut sim = build(&c, 0.0);
     let (omega, rise, h) = (1.0, 0.02, 2e-4);
-    let mut crossings = Vec::new();
-    let mut previous = 0.0;
-    run(
+    let mut ringing = Period::new(rise, h);
+    run_turning(
         &mut sim,
         rise + 6.2 * period,
         h,
@@ -109,15 +58,10 @@ fn frictionless_vertical_string_twists_at_four_l_over_c_t() {
         |t| omega * (t / rise).min(1.0),
         |s| {
             let o = s.outputs();
-            let x = o.bit_rotary_speed - omega;
-            if o.time > rise && previous < 0.0 && x >= 0.0 {
-                crossings.push(o.time - h * x / (x - previous));
-            }
-            previous = x;
+            ringing.sample(o.time, o.bit_rotary_speed - omega);
         },
     );
-    assert!(crossings.len() >= 5, "only {} crossings", crossings.len());
-    let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    let measured = ringing.measured();
     assert!(
         (measured - period).abs() / period < 0.01,
         "period {measured} s vs 4L/c_t {period} s"
@@ -155,23 +99,18 @@ fn steady_rotation_off_bottom_gives_analytic_soft_string_torque() {
 
     let omega = 2.0 * PI; // 60 rpm
     let expected = friction + c.rotation.torsional_damping * omega * c.well.total_depth;
-    let mut sim = build(&c);
+    let mut sim = build(&c, 0.0);
     let (duration, window) = (40.0, 20.0);
-    let (mut sum, mut count) = (0.0, 0);
-    run(
+    let mut torque = Mean::after(duration - window);
+    run_turning(
         &mut sim,
         duration,
         0.01,
         |_| 0.0,
         |t| omega * ramp(t, 5.0),
-        |s| {
-            if s.outputs().time > duration - window {
-                sum += s.outputs().surface_torque;
-                count += 1;
-            }
-        },
+        |s| torque.sample(s.outputs().time, s.outputs().surface_torque),
     );
-    let dynamic = sum / count as f64;
+    let dynamic = torque.value();
     assert!(
         (dynamic - expected).abs() / expected < 0.01,
         "dynamic {dynamic} N·m vs analytic {expected} N·m"
@@ -180,8 +119,8 @@ fn steady_rotation_off_bottom_gives_analytic_soft_string_torque() {
         let mut c = c.clone();
         c.friction.model = FrictionModel::Static;
         c.rotation.torsional_damping = 0.0;
-        let mut sim = build(&c);
-        run(&mut sim, 1.0, 0.01, |_| 0.0, |_| omega, |_| {});
+        let mut sim = build(&c, 0.0);
+        run_turning(&mut sim, 1.0, 0.01, |_| 0.0, |_| omega, |_| {});
         sim.outputs().surface_torque
     };
     assert!(
@@ -193,32 +132,19 @@ fn steady_rotation_off_bottom_gives_analytic_soft_string_torque() {
 /// Mean hook load over the last `window` s of a trip at `speed` while turning at `omega`.
 fn rotating_trip_hook_load(c: &ModelConfig, speed: f64, omega: f64, duration: f64) -> f64 {
     let window = 5.0;
-    let mut sim = build(c);
-    let (mut sum, mut count) = (0.0, 0);
-    run(
+    let trip = smooth_motion(speed, 5.0);
+    let mut sim = build(c, 0.0);
+    let mut load = Mean::after(duration - window);
+    run_turning(
         &mut sim,
         duration,
         0.01,
-        |t| {
-            // Start turning first, then trip with a half-cosine velocity ramp.
-            let tau = (t - 5.0).max(0.0);
-            let r = 5.0;
-            speed
-                * if tau < r {
-                    tau / 2.0 - r / (2.0 * PI) * (PI * tau / r).sin()
-                } else {
-                    r / 2.0 + (tau - r)
-                }
-        },
+        // Start turning first, then trip with a half-cosine velocity ramp.
+        |t| trip((t - 5.0).max(0.0)),
         |t| omega * ramp(t, 5.0),
-        |s| {
-            if s.outputs().time > duration - window {
-                sum += s.outputs().hook_load;
-                count += 1;
-            }
-        },
+        |s| load.sample(s.outputs().time, s.outputs().hook_load),
     );
-    sum / count as f64
+    load.value()
 }
 
 // Compared with: Coulomb friction against the slip vector (SPEC §6): the axial drag of a
@@ -273,10 +199,10 @@ fn start_up_torque_peaks_when_the_break_off_front_reaches_the_bit() {
         c.friction.mu_dynamic * integral,
         c.friction.mu_static * integral,
     );
-    let mut sim = build(&c);
+    let mut sim = build(&c, 0.0);
     let omega = 0.5;
     let (mut peak, mut bit_turned_at) = (0.0f64, None);
-    run(
+    run_turning(
         &mut sim,
         30.0,
         0.01,
@@ -305,14 +231,14 @@ fn start_up_torque_peaks_when_the_break_off_front_reaches_the_bit() {
 #[test]
 fn torsional_path_without_turning_reproduces_axial_results() {
     let c = ModelConfig::default();
-    let mut axial = build(&c);
-    let mut both = build(&c);
+    let mut axial = build(&c, 0.0);
+    let mut both = build(&c, 0.0);
     let mut state = both.state().clone();
     state.rotating = true;
     both.set_state(state).unwrap();
     let hook = |t: f64| -0.5 * ramp(t, 4.0) * t;
     let mut loads = Vec::new();
-    run(
+    run_turning(
         &mut axial,
         10.0,
         0.01,
@@ -321,7 +247,7 @@ fn torsional_path_without_turning_reproduces_axial_results() {
         |s| loads.push(s.outputs().hook_load),
     );
     let mut k = 0;
-    run(
+    run_turning(
         &mut both,
         10.0,
         0.01,
@@ -349,10 +275,11 @@ fn speed_controlled_top_drive_holds_set_point_and_delivers_the_soft_string_torqu
     let expected =
         c.friction.mu_dynamic * pipe.contact_radius() * frictionless_contact_integral(&c)
             + c.rotation.torsional_damping * omega * c.well.total_depth;
-    let mut sim = build(&c);
+    let mut sim = build(&c, 0.0);
     let (duration, window) = (40.0, 20.0);
-    let (mut torque, mut motor, mut speed, mut count) = (0.0, 0.0, 0.0, 0);
-    run(
+    let late = || Mean::after(duration - window);
+    let (mut torque, mut motor, mut speed) = (late(), late(), late());
+    run_turning(
         &mut sim,
         duration,
         0.01,
@@ -360,16 +287,12 @@ fn speed_controlled_top_drive_holds_set_point_and_delivers_the_soft_string_torqu
         |t| omega * ramp(t, 5.0),
         |s| {
             let o = s.outputs();
-            if o.time > duration - window {
-                torque += o.surface_torque;
-                motor += o.top_drive_torque;
-                speed += o.top_drive_speed;
-                count += 1;
-            }
+            torque.sample(o.time, o.surface_torque);
+            motor.sample(o.time, o.top_drive_torque);
+            speed.sample(o.time, o.top_drive_speed);
         },
     );
-    let n = count as f64;
-    let (torque, motor, speed) = (torque / n, motor / n, speed / n);
+    let (torque, motor, speed) = (torque.value(), motor.value(), speed.value());
     assert!(
         (speed - omega).abs() < 1e-3 * omega,
         "quill {speed} rad/s vs set point {omega}"
@@ -390,9 +313,9 @@ fn rigid_model_turns_as_one_body() {
     let friction = static_surface_torque(&mesh, 0.0, 0.0);
     let inertia: f64 = mesh.node_inertia.iter().sum();
     let alpha = 0.5;
-    let mut sim = build(&c);
+    let mut sim = build(&c, 0.0);
     let mut checked = 0;
-    run(
+    run_turning(
         &mut sim,
         2.0,
         0.01,

@@ -3,10 +3,13 @@
 //! and a 3-D survey gives the loads of an independent soft-string integration.
 #![allow(clippy::field_reassign_with_default)]
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
+use common::{build, scratch_dir, static_loads};
+
 use dynamic_torque_drag::fluid::GRAVITY_M_S2;
-use dynamic_torque_drag::models::{StaticMode, static_hook_load};
 use dynamic_torque_drag::well::WellConfig;
 use dynamic_torque_drag::{ModelConfig, StepInput};
 use nalgebra::Vector3;
@@ -16,8 +19,7 @@ type Station = (f64, f64, f64);
 
 /// Writes `stations` as a survey CSV in a fresh temporary folder.
 fn survey_file(tag: &str, stations: &[Station]) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("dtd-geometry-{}-{tag}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir(&format!("geometry-{tag}"));
     let path = dir.join("survey.csv");
     let mut text = String::from("md,inclination,azimuth\n");
     for (md, inc, az) in stations {
@@ -53,16 +55,6 @@ fn paper_well(az: f64) -> Vec<Station> {
     ]
 }
 
-fn static_loads(c: &ModelConfig) -> [f64; 3] {
-    let mesh = c.mesh(Path::new(".")).expect("valid mesh");
-    [
-        StaticMode::PickUp,
-        StaticMode::SlackOff,
-        StaticMode::Rotating,
-    ]
-    .map(|mode| static_hook_load(&mesh, mode, 0.0))
-}
-
 fn close(a: f64, b: f64, relative: f64) -> bool {
     (a - b).abs() <= relative * a.abs().max(b.abs()).max(1.0)
 }
@@ -72,8 +64,8 @@ fn close(a: f64, b: f64, relative: f64) -> bool {
 #[test]
 fn well_turned_about_the_vertical_gives_identical_loads_and_profiles() {
     let reference = in_air(&survey_file("az0", &paper_well(0.0)), 0.2, 9.0);
-    let loads0 = static_loads(&reference);
-    let mut sim0 = reference.build(Path::new("."), 0.0).unwrap();
+    let loads0 = static_loads(&reference, 0.0);
+    let mut sim0 = build(&reference, 0.0);
     let weight_per_length = reference.string.sections[0].linear_mass * GRAVITY_M_S2;
     let horizontal = sim0.profile();
     let last = horizontal.contact_force.len() - 2;
@@ -93,14 +85,14 @@ fn well_turned_about_the_vertical_gives_identical_loads_and_profiles() {
     let profile0 = sim0.profile();
     for az in [37.0, 120.0, 245.0] {
         let turned = in_air(&survey_file(&format!("az{az}"), &paper_well(az)), 0.2, 9.0);
-        let loads = static_loads(&turned);
+        let loads = static_loads(&turned, 0.0);
         for (a, b) in loads.iter().zip(&loads0) {
             assert!(
                 close(*a, *b, 1e-9),
                 "azimuth {az}: static {a} N, at 0°: {b} N"
             );
         }
-        let mut sim = turned.build(Path::new("."), 0.0).unwrap();
+        let mut sim = build(&turned, 0.0);
         let hook = trip_out(&mut sim);
         assert!(
             close(hook, hook0, 1e-9),
@@ -250,7 +242,7 @@ fn three_dimensional_survey_matches_an_independent_soft_string() {
     ];
     let mu = 0.25;
     let c = in_air(&survey_file("3d", &stations), mu, 1.0);
-    let [pick_up, slack_off, rotating] = static_loads(&c);
+    let [pick_up, slack_off, rotating] = static_loads(&c, 0.0);
     let weight = c.string.sections[0].linear_mass * GRAVITY_M_S2;
     let expected_pick_up = independent_hook_load(&stations, weight, mu);
     let expected_slack_off = independent_hook_load(&stations, weight, -mu);
