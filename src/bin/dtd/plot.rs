@@ -71,42 +71,53 @@ where
     curves_panel(area, title, (x_desc, y_desc), vec![(label, BLUE, points)])
 }
 
+/// A panel: caption, (x, y) axis descriptions, curves.
+type Panel<'a> = (&'a str, (&'a str, &'a str), Vec<Curve<'a>>);
+
+/// `panels` stacked top to bottom, of equal height, in a PNG of `size` pixels.
+fn stacked(path: &Path, size: (u32, u32), panels: Vec<Panel<'_>>) -> PlotResult {
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE)?;
+    let areas = root.split_evenly((panels.len(), 1));
+    for (area, (title, axes, curves)) in areas.iter().zip(panels) {
+        curves_panel(area, title, axes, curves)?;
+    }
+    root.present()?;
+    Ok(())
+}
+
 /// Hook load [kN] versus time [s]; with circulation also the standpipe and bottom-hole
 /// pressures [bar] and the pump rate [L/s] below it.
 pub fn hook_load(path: &Path, title: &str, series: &[Outputs]) -> PlotResult {
+    let curve = |label, f: fn(&Outputs) -> f64| -> Vec<Curve<'_>> {
+        vec![(label, BLUE, series.iter().map(|o| (o.time, f(o))).collect())]
+    };
+    let mut panels = vec![(
+        title,
+        ("time [s]", "hook load [kN]"),
+        curve("hook load", |o| o.hook_load / 1e3),
+    )];
     let pumping = series.iter().any(|o| o.pump_rate > 0.0);
-    let height = if pumping { 1200 } else { 600 };
-    let root = BitMapBackend::new(path, (1000, height)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let curve = |f: fn(&Outputs) -> f64| series.iter().map(|o| (o.time, f(o))).collect();
-    let labels = ("time [s]", "hook load [kN]", "hook load");
-    if !pumping {
-        line_panel(&root, title, labels, curve(|o| o.hook_load / 1e3))?;
-        root.present()?;
-        return Ok(());
+    if pumping {
+        panels.extend([
+            (
+                "",
+                ("time [s]", "pressure [bar]"),
+                curve("standpipe pressure", |o| o.standpipe_pressure / 1e5),
+            ),
+            (
+                "",
+                ("time [s]", "pressure [bar]"),
+                curve("bottom-hole pressure", |o| o.bottom_hole_pressure / 1e5),
+            ),
+            (
+                "",
+                ("time [s]", "pump rate [L/s]"),
+                curve("pump rate", |o| o.pump_rate * 1e3),
+            ),
+        ]);
     }
-    let panels = root.split_evenly((4, 1));
-    line_panel(&panels[0], title, labels, curve(|o| o.hook_load / 1e3))?;
-    line_panel(
-        &panels[1],
-        "",
-        ("time [s]", "pressure [bar]", "standpipe pressure"),
-        curve(|o| o.standpipe_pressure / 1e5),
-    )?;
-    line_panel(
-        &panels[2],
-        "",
-        ("time [s]", "pressure [bar]", "bottom-hole pressure"),
-        curve(|o| o.bottom_hole_pressure / 1e5),
-    )?;
-    line_panel(
-        &panels[3],
-        "",
-        ("time [s]", "pump rate [L/s]", "pump rate"),
-        curve(|o| o.pump_rate * 1e3),
-    )?;
-    root.present()?;
-    Ok(())
+    stacked(path, (1000, if pumping { 1200 } else { 600 }), panels)
 }
 
 /// Surface torque [kN·m] and the rotary speeds of top and bit [rpm] versus time [s].
@@ -125,43 +136,16 @@ pub fn torque(path: &Path, title: &str, series: &[Outputs]) -> PlotResult {
         points,
     )?;
     let rpm = 30.0 / std::f64::consts::PI;
-    let x_max = series.last().map_or(1.0, |o| o.time);
-    let speeds = || {
-        series
-            .iter()
-            .flat_map(|o| [o.top_drive_speed * rpm, o.bit_rotary_speed * rpm])
-    };
-    let mut chart = ChartBuilder::on(&bottom)
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..x_max, range(speeds()))?;
-    chart
-        .configure_mesh()
-        .x_desc("time [s]")
-        .y_desc("rotary speed [rpm]")
-        .draw()?;
-    for (label, colour, pick) in [
-        (
-            "top drive",
-            BLUE,
-            (|o: &Outputs| o.top_drive_speed) as fn(&Outputs) -> f64,
-        ),
-        ("bit", RED, |o: &Outputs| o.bit_rotary_speed),
-    ] {
-        chart
-            .draw_series(LineSeries::new(
-                series.iter().map(|o| (o.time, pick(o) * rpm)),
-                &colour,
-            ))?
-            .label(label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
-    }
-    chart
-        .configure_series_labels()
-        .border_style(BLACK)
-        .background_style(WHITE)
-        .draw()?;
+    let speed = |f: fn(&Outputs) -> f64| series.iter().map(|o| (o.time, f(o) * rpm)).collect();
+    curves_panel(
+        &bottom,
+        "",
+        ("time [s]", "rotary speed [rpm]"),
+        vec![
+            ("top drive", BLUE, speed(|o| o.top_drive_speed)),
+            ("bit", RED, speed(|o| o.bit_rotary_speed)),
+        ],
+    )?;
     root.present()?;
     Ok(())
 }
@@ -254,118 +238,100 @@ pub fn profile(path: &Path, title: &str, p: &Profile) -> PlotResult {
 /// A rig run: hook loads (string and weight indicator), line tensions, hook position and
 /// motor power versus time.
 pub fn rig(path: &Path, title: &str, series: &[RigSample]) -> PlotResult {
-    let root = BitMapBackend::new(path, (1100, 1400)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let panels = root.split_evenly((4, 1));
-    let curve = |f: fn(&RigSample) -> f64| -> Vec<(f64, f64)> {
-        series.iter().map(|s| (s.time, f(s))).collect()
-    };
-    curves_panel(
-        &panels[0],
-        title,
-        ("time [s]", "load [kN]"),
+    let curve = |f| rig_curve(series, f);
+    stacked(
+        path,
+        (1100, 1400),
         vec![
+            (title, ("time [s]", "load [kN]"), hook_loads(series)),
             (
-                "hook load of the string",
-                BLUE,
-                curve(|s| s.hook_load / 1e3),
+                "drill line",
+                ("time [s]", "tension [kN]"),
+                vec![
+                    ("fast line", BLUE, curve(|s| s.fast_line_tension / 1e3)),
+                    ("dead line", RED, curve(|s| s.dead_line_tension / 1e3)),
+                ],
             ),
             (
-                "measured hook load (weight indicator)",
-                RED,
-                curve(|s| s.measured_hook_load / 1e3),
+                "hook",
+                ("time [s]", "position [m, + down]"),
+                vec![("hook position", BLUE, curve(|s| s.hook_displacement))],
+            ),
+            (
+                "motor",
+                ("time [s]", "power [kW]"),
+                vec![(
+                    "motor power (+ motoring, - regenerating)",
+                    BLUE,
+                    curve(|s| s.motor_power / 1e3),
+                )],
             ),
         ],
-    )?;
-    curves_panel(
-        &panels[1],
-        "drill line",
-        ("time [s]", "tension [kN]"),
-        vec![
-            ("fast line", BLUE, curve(|s| s.fast_line_tension / 1e3)),
-            ("dead line", RED, curve(|s| s.dead_line_tension / 1e3)),
-        ],
-    )?;
-    curves_panel(
-        &panels[2],
-        "hook",
-        ("time [s]", "position [m, + down]"),
-        vec![("hook position", BLUE, curve(|s| s.hook_displacement))],
-    )?;
-    curves_panel(
-        &panels[3],
-        "motor",
-        ("time [s]", "power [kW]"),
-        vec![(
-            "motor power (+ motoring, - regenerating)",
-            BLUE,
-            curve(|s| s.motor_power / 1e3),
-        )],
-    )?;
-    root.present()?;
-    Ok(())
+    )
 }
 
 /// A rig run with the bit on bottom: surface and downhole WOB with the set point, hook
 /// loads, ROP and hole depth versus time.
 pub fn drilling(path: &Path, title: &str, series: &[RigSample]) -> PlotResult {
-    let root = BitMapBackend::new(path, (1100, 1050)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let panels = root.split_evenly((3, 1));
-    let curve = |f: fn(&RigSample) -> f64| -> Vec<(f64, f64)> {
-        series.iter().map(|s| (s.time, f(s))).collect()
-    };
-    curves_panel(
-        &panels[0],
-        title,
-        ("time [s]", "WOB [kN]"),
-        vec![
-            ("set point", BLACK, curve(|s| s.wob_setpoint / 1e3)),
-            (
-                "surface WOB (autodriller)",
-                RED,
-                curve(|s| s.surface_wob / 1e3),
-            ),
-            (
-                "downhole WOB (at the bit)",
-                BLUE,
-                curve(|s| s.wob_downhole / 1e3),
-            ),
-        ],
-    )?;
-    curves_panel(
-        &panels[1],
-        "hook load",
-        ("time [s]", "load [kN]"),
+    let curve = |f| rig_curve(series, f);
+    stacked(
+        path,
+        (1100, 1050),
         vec![
             (
-                "hook load of the string",
-                BLUE,
-                curve(|s| s.hook_load / 1e3),
+                title,
+                ("time [s]", "WOB [kN]"),
+                vec![
+                    ("set point", BLACK, curve(|s| s.wob_setpoint / 1e3)),
+                    (
+                        "surface WOB (autodriller)",
+                        RED,
+                        curve(|s| s.surface_wob / 1e3),
+                    ),
+                    (
+                        "downhole WOB (at the bit)",
+                        BLUE,
+                        curve(|s| s.wob_downhole / 1e3),
+                    ),
+                ],
             ),
+            ("hook load", ("time [s]", "load [kN]"), hook_loads(series)),
             (
-                "measured hook load (weight indicator)",
-                RED,
-                curve(|s| s.measured_hook_load / 1e3),
+                "drilling",
+                ("time [s]", "ROP [m/h], drilled [cm]"),
+                vec![
+                    ("ROP", BLUE, curve(|s| s.rop_m_h)),
+                    (
+                        "hole drilled",
+                        RED,
+                        series
+                            .iter()
+                            .map(|s| (s.time, (s.hole_depth - series[0].hole_depth) * 100.0))
+                            .collect(),
+                    ),
+                ],
             ),
         ],
-    )?;
-    curves_panel(
-        &panels[2],
-        "drilling",
-        ("time [s]", "ROP [m/h], drilled [cm]"),
-        vec![
-            ("ROP", BLUE, curve(|s| s.rop_m_h)),
-            (
-                "hole drilled",
-                RED,
-                series
-                    .iter()
-                    .map(|s| (s.time, (s.hole_depth - series[0].hole_depth) * 100.0))
-                    .collect(),
-            ),
-        ],
-    )?;
-    root.present()?;
-    Ok(())
+    )
+}
+
+/// `f` of every sample of a rig run versus time.
+fn rig_curve(series: &[RigSample], f: fn(&RigSample) -> f64) -> Vec<(f64, f64)> {
+    series.iter().map(|s| (s.time, f(s))).collect()
+}
+
+/// The string's hook load and the weight indicator's [kN] of a rig run.
+fn hook_loads(series: &[RigSample]) -> Vec<Curve<'static>> {
+    vec![
+        (
+            "hook load of the string",
+            BLUE,
+            rig_curve(series, |s| s.hook_load / 1e3),
+        ),
+        (
+            "measured hook load (weight indicator)",
+            RED,
+            rig_curve(series, |s| s.measured_hook_load / 1e3),
+        ),
+    ]
 }
