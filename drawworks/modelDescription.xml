@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Drawworks" guid="{c1f2a7d4-6b3e-4e8a-9f05-3d7b2c9e1a63}"
+<fmiModelDescription fmiVersion="2.0" modelName="Drawworks" guid="{7a3b1368-bc77-484f-aac4-a72be2be2674}"
   description="Drawworks of a land rig: hook load and the driller's lever in, hook position and velocity out"
   generationTool="drawworks 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -11,7 +11,7 @@
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="kN" factor="0.001"/></Unit>
     <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="ft" factor="3.280839895"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="m/h" factor="3600"/></Unit>
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="rpm" factor="9.549296585513721"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/><DisplayUnit name="kN.m" factor="0.001"/></Unit>
     <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/><DisplayUnit name="kW" factor="0.001"/></Unit>
@@ -153,7 +153,10 @@
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="control_mode" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Who sets the hook speed: the lever or the autodriller">
-      <Enumeration declaredType="ControlMode" start="1"/>
+      <Enumeration declaredType="ControlMode" min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="control_mode_index" valueReference="210" causality="parameter" variability="fixed" initial="exact" description="control_mode as an Integer (1 speed_command, 2 autodriller), for importers without Enumerations (OSP libcosim); one value with control_mode">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="brake_engaged" valueReference="300" causality="input" variability="discrete" description="Brake set (the drive is off and its integral holds the load torque)">
       <Boolean start="true"/>
@@ -179,7 +182,7 @@
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -194,7 +197,7 @@
       <Unknown index="13"/>
       <Unknown index="14"/>
       <Unknown index="15"/>
-      <Unknown index="43"/>
+      <Unknown index="44"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{9c4d2f61-7a8e-4b3c-8e15-6d2a0f4b9e91}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{e2c0274c-a1f3-4ef8-ac7c-497c9d1fb159}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -11,7 +11,7 @@
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/><DisplayUnit name="kN" factor="0.001"/></Unit>
     <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="ft" factor="3.280839895"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/><DisplayUnit name="m/h" factor="3600"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.29577951308232"/></Unit>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/><DisplayUnit name="bar" factor="1e-5"/></Unit>
     <Unit name="kg/m"><BaseUnit kg="1" m="-1"/></Unit>
@@ -27,12 +27,15 @@
     <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
     <Unit name="N.s/rad"><BaseUnit kg="1" m="1" s="-1" rad="-1"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="1"/>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="Force"><Real quantity="Force" unit="N" displayUnit="kN"/></SimpleType>
     <SimpleType name="Angle"><Real quantity="Angle" unit="rad" displayUnit="deg"/></SimpleType>
     <SimpleType name="Pressure"><Real quantity="Pressure" unit="Pa" displayUnit="bar"/></SimpleType>
+    <SimpleType name="RateOfPenetration"><Real quantity="Velocity" unit="m/s" displayUnit="m/h"/></SimpleType>
     <SimpleType name="AngularVelocity"><Real quantity="AngularVelocity" unit="rad/s" displayUnit="rpm"/></SimpleType>
     <SimpleType name="Torque"><Real quantity="Torque" unit="N.m" displayUnit="kN.m"/></SimpleType>
     <SimpleType name="FrictionModel"><Enumeration>
@@ -49,6 +52,10 @@
     <SimpleType name="TopDriveModel"><Enumeration>
       <Item name="kinematic" value="1" description="The top of the string turns at top_drive_speed, whatever the torque"/>
       <Item name="speed_controlled" value="2" description="Top-drive inertia with a PI speed loop towards top_drive_speed and a torque limit"/>
+    </Enumeration></SimpleType>
+    <SimpleType name="BitModel"><Enumeration>
+      <Item name="prescribed" value="1" description="The WOB is the wob input (negative: a pull on a stuck bit)"/>
+      <Item name="on_bottom" value="2" description="The bit meets the hole bottom through the contact law; the WOB is an output and the bottom deepens at the drilling law's ROP"/>
     </Enumeration></SimpleType>
   </TypeDefinitions>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
@@ -130,6 +137,18 @@
     </ScalarVariable>
     <ScalarVariable name="max_utilisation_md" valueReference="43" causality="output" variability="continuous" initial="calculated" description="Measured depth of max_utilisation">
       <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wob_downhole" valueReference="50" causality="output" variability="continuous" initial="calculated" description="Weight on bit at the bit: the contact law's (bit_model = on_bottom) or the wob input (prescribed)">
+      <Real declaredType="Force" unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rop" valueReference="51" causality="output" variability="continuous" initial="calculated" description="Rate of penetration: how fast the hole bottom deepens, from the drilling law (on_bottom); 0 with a prescribed WOB">
+      <Real declaredType="RateOfPenetration" unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="hole_depth" valueReference="52" causality="output" variability="continuous" initial="calculated" description="Depth (MD) of the hole bottom (on_bottom); prescribed: the bit's starting depth">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="bit_torque" valueReference="53" causality="output" variability="continuous" initial="calculated" description="Torque on bit: the bit-torque law mu_b WOB D_bit / 3 while the bit turns on bottom (on_bottom), else the torque_on_bit input (prescribed)">
+      <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="mu_static" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Maximum sticking friction factor (Karnopp), at least mu_dynamic; above 1 runs with a warning">
       <Real unit="1" min="0" max="2" start="0.25"/>
@@ -239,6 +258,33 @@
     <ScalarVariable name="torsional_damping" valueReference="154" causality="parameter" variability="fixed" initial="exact" description="Viscous moment of the mud on the turning pipe per metre of string and rad/s (0 = none)">
       <Real unit="N.s/rad" min="0" max="10000" start="0.0"/>
     </ScalarVariable>
+    <ScalarVariable name="bottom_offset" valueReference="160" causality="parameter" variability="fixed" initial="exact" description="Hole bottom below the bit at the start (bit_model = on_bottom; 0 = on bottom); at most 100 m, three stands: a bit further off bottom is tripping, not drilling">
+      <Real unit="m" min="0" max="100" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bit_diameter" valueReference="161" causality="parameter" variability="fixed" initial="exact" description="Bit diameter D_bit of the drilling and torque laws (8.5 in default); from slim-hole bits (3 7/8 in, 0.098 m) to 36-in spud bits (0.91 m)">
+      <Real unit="m" min="0.05" max="1" start="0.21589999999999998"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_stiffness" valueReference="162" causality="parameter" variability="fixed" initial="exact" description="Stiffness k of the rock under the bit (one-sided penalty contact, WOB = k penetration + c rate); 1e8 = 1 mm per 100 kN; from 1e5 (1 m per 100 kN, softer than any formation) to 1e11 (four times the bit body's own EA/L, about 2.5e10); the explicit scheme may refuse less, naming the largest stable k">
+      <Real unit="N/m" min="100000" max="1e11" start="100000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact_damping" valueReference="163" causality="parameter" variability="fixed" initial="exact" description="Damping c of the bit-rock contact, on the rate of penetration (1e5: close to the pipe's impedance 1.4e5, so a tag hardly reflects); at most 1e7, 70 times that impedance, beyond which the damper glues the bit to the rock">
+      <Real unit="N.s/m" min="0" max="1e7" start="100000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="specific_energy" valueReference="164" causality="parameter" variability="fixed" initial="exact" description="Intrinsic specific energy eps of the rock (Detournay, Richard &amp; Shepherd 2008 drilling law: depth of cut per revolution (WOB - wob_threshold) / (cutting_ratio eps D_bit/2)); 175 MPa = soft formation, 35.7 m/h at 100 kN and 150 rpm; hard formation 400 MPa; from 1 MPa (clay) to 2 GPa (three times the strongest rock's compressive strength)">
+      <Real declaredType="Pressure" unit="Pa" min="1e6" max="2e9" start="175000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wob_threshold" valueReference="165" causality="parameter" variability="fixed" initial="exact" description="WOB W* that saturates the contact of the cutters' wear flats; below it the bit does not cut (soft formation 40 kN, hard 60 kN); at most 1000 kN, above any bit's rated WOB (a 26-in bit takes about 450 kN)">
+      <Real declaredType="Force" unit="N" min="0" max="1e6" start="40000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="cutting_ratio" valueReference="166" causality="parameter" variability="fixed" initial="exact" description="Cutter force-inclination ratio zeta = tan(back rake + interface friction angle) of the drilling law (0.5-1 measured); 0.1-5 spans angles of 6-79 deg">
+      <Real unit="1" min="0.1" max="5" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="bit_friction" valueReference="167" causality="parameter" variability="fixed" initial="exact" description="Bit-specific coefficient of sliding friction mu_b of the torque law TOB = mu_b WOB D_bit / 3 (Pessier &amp; Fear, SPE 24584, 1992: roller cones about 0.2, PDC bits 0.5-1.5)">
+      <Real unit="1" min="0" max="2" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_speed" valueReference="168" causality="parameter" variability="fixed" initial="exact" description="Speed of the downhole mud motor relative to the string, added to the string's speed at the bit (150 rpm: a positive-displacement motor at its drilling flow; 0 = no motor); at most 150 rad/s (1430 rpm), beyond turbodrills' 500-1000 rpm">
+      <Real declaredType="AngularVelocity" unit="rad/s" min="0" max="150" start="15.707963267948966"/>
+    </ScalarVariable>
     <ScalarVariable name="segment_length" valueReference="140" causality="parameter" variability="fixed" initial="exact" description="Largest segment length ds, at most a tenth of the well's smallest radius of curvature (a segment turns &lt;= 0.1 rad: its chord is within 0.05 % of the arc) and of the string length (&gt;= 10 segments: the fundamental axial period within 0.1 %)">
       <Real unit="m" min="0.1" max="100" start="9.0"/>
     </ScalarVariable>
@@ -254,10 +300,28 @@
     <ScalarVariable name="top_drive_model" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="How the top of the string turns">
       <Enumeration declaredType="TopDriveModel" min="1" max="2" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="bit_model" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="How the WOB arises: the wob input, or the bit on the hole bottom (contact, drilling and bit-torque laws; needs an elastic friction_model)">
+      <Enumeration declaredType="BitModel" min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_model_index" valueReference="210" causality="parameter" variability="fixed" initial="exact" description="friction_model as an Integer (1 static, 2 rigid, 3 elastic_constant, 4 elastic_karnopp), for importers without Enumerations (OSP libcosim); one value with friction_model">
+      <Integer min="1" max="4" start="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="initial_friction_index" valueReference="211" causality="parameter" variability="fixed" initial="exact" description="initial_friction as an Integer (1 none, 2 pick_up, 3 slack_off), for importers without Enumerations (OSP libcosim); one value with initial_friction">
+      <Integer min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="top_drive_model_index" valueReference="212" causality="parameter" variability="fixed" initial="exact" description="top_drive_model as an Integer (1 kinematic, 2 speed_controlled), for importers without Enumerations (OSP libcosim); one value with top_drive_model">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bit_model_index" valueReference="213" causality="parameter" variability="fixed" initial="exact" description="bit_model as an Integer (1 prescribed, 2 on_bottom), for importers without Enumerations (OSP libcosim); one value with bit_model">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="fluid_enabled" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="String in mud (buoyancy, pressures); false = in air">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="helically_buckled" valueReference="310" causality="output" variability="discrete" initial="calculated" description="Whether any node is helically buckled: soft-string results are not trustworthy beyond helical buckling">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="on_bottom" valueReference="311" causality="output" variability="discrete" initial="calculated" description="Whether the bit is on bottom: pushes on the rock (on_bottom), or a prescribed WOB above 0; false while the bit hangs free (the tag is its change to true)">
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="use_hook_velocity" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="The master passes hook_velocity: over a step the hook moves from where it is to hook_displacement + hook_velocity x step (no lag, no jump); false = it moves to hook_displacement">
@@ -296,8 +360,13 @@
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>
@@ -321,8 +390,13 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
-      <Unknown index="69"/>
-      <Unknown index="73"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="92"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

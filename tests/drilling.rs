@@ -220,7 +220,7 @@ fn on_bottom_refuses_rigid_strings_and_too_stiff_a_rock() {
         "{message}"
     );
     let mut c = on_bottom(vertical(500.0), BitConfig::default());
-    c.bit.contact_stiffness = 1e12;
+    c.bit.contact_stiffness = 5e10;
     let message = c.build(Path::new("."), 0.0).unwrap_err().to_string();
     assert!(
         message.contains("contact_stiffness") && message.contains("at most"),

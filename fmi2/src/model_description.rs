@@ -16,7 +16,8 @@ pub struct Unit {
     pub display_units: &'static [(&'static str, &'static str)],
 }
 
-/// A Real `<SimpleType>`; variables whose unit is `unit` declare it as their type.
+/// A Real `<SimpleType>`; variables whose unit is `unit` declare it as their type (all of
+/// them, or only those named in `only`).
 pub struct SimpleType {
     /// Type name (`Force`).
     pub name: &'static str,
@@ -26,6 +27,8 @@ pub struct SimpleType {
     pub unit: &'static str,
     /// Display unit.
     pub display_unit: &'static str,
+    /// The variables that declare this type; empty: every variable of `unit`.
+    pub only: &'static [&'static str],
 }
 
 /// An enumeration type: Integer variables whose `unit` names it are Enumerations.
@@ -235,7 +238,7 @@ impl<V: Default> Description<V> {
             let declared = self
                 .simple_types
                 .iter()
-                .find(|t| t.unit == v.unit)
+                .find(|t| t.unit == v.unit && (t.only.is_empty() || t.only.contains(&v.name)))
                 .map(|t| format!(" declaredType=\"{}\"", t.name))
                 .unwrap_or_default();
             let (unit, bounds) = (escape(v.unit), min_max(v));

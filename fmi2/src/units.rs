@@ -21,7 +21,7 @@ pub const M: Unit = Unit {
 pub const M_PER_S: Unit = Unit {
     name: "m/s",
     base_unit: r#"m="1" s="-1""#,
-    display_units: &[],
+    display_units: &[("m/h", "3600")],
 };
 
 /// Unit `rad`.

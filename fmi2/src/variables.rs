@@ -67,6 +67,30 @@ impl<T: Bounded, V> Variable<T, V> {
     }
 }
 
+impl<V> Variable<i32, V> {
+    /// The Integer twin of an Enumeration variable, for importers that ignore FMI 2.0
+    /// Enumerations (OSP libcosim 0.0.x drops them with a warning, libcosim issue #246, and
+    /// refuses to set them): the same item numbers, range, getter and setter, so both
+    /// names read and write one value, under `name`, value reference `vr`, plain Integer.
+    pub const fn integer_twin(
+        &self,
+        name: &'static str,
+        vr: u32,
+        description: &'static str,
+    ) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: self.causality,
+            unit: "",
+            description,
+            range: self.range,
+            get: self.get,
+            set: self.set,
+        }
+    }
+}
+
 /// Finds a variable by value reference.
 pub fn find<T, V>(table: &'static [Variable<T, V>], vr: u32) -> Option<&'static Variable<T, V>> {
     table.iter().find(|v| v.vr == vr)

@@ -5,15 +5,15 @@
 use fmi2::{Description, Enumeration, SimpleType, units};
 
 use super::variables::{
-    BOOLEANS, FRICTION_MODEL_ITEMS, INITIAL_FRICTION_ITEMS, INTEGERS, REALS, STRINGS,
-    TOP_DRIVE_MODEL_ITEMS, Values,
+    BIT_MODEL_ITEMS, BOOLEANS, FRICTION_MODEL_ITEMS, INITIAL_FRICTION_ITEMS, INTEGERS, REALS,
+    STRINGS, TOP_DRIVE_MODEL_ITEMS, Values,
 };
 
 /// Model name and identifier (the shared library is `<MODEL_IDENTIFIER>.so`).
 pub const MODEL_IDENTIFIER: &str = "DynamicTorqueDrag";
 /// GUID of this model description; checked at instantiation. Change it whenever the
 /// variables change.
-pub const GUID: &str = "{9c4d2f61-7a8e-4b3c-8e15-6d2a0f4b9e91}";
+pub const GUID: &str = "{e2c0274c-a1f3-4ef8-ac7c-497c9d1fb159}";
 
 /// Everything `modelDescription.xml` says.
 pub static DESCRIPTION: Description<Values> = Description {
@@ -43,6 +43,8 @@ pub static DESCRIPTION: Description<Values> = Description {
         units::N_M_S_PER_RAD,
         units::N_M_PER_RAD,
         units::N_S_PER_RAD,
+        units::N_PER_M,
+        units::N_S_PER_M,
         units::ONE,
     ],
     simple_types: &[
@@ -51,30 +53,42 @@ pub static DESCRIPTION: Description<Values> = Description {
             quantity: "Force",
             unit: "N",
             display_unit: "kN",
+            only: &[],
         },
         SimpleType {
             name: "Angle",
             quantity: "Angle",
             unit: "rad",
             display_unit: "deg",
+            only: &[],
         },
         SimpleType {
             name: "Pressure",
             quantity: "Pressure",
             unit: "Pa",
             display_unit: "bar",
+            only: &[],
+        },
+        SimpleType {
+            name: "RateOfPenetration",
+            quantity: "Velocity",
+            unit: "m/s",
+            display_unit: "m/h",
+            only: &["rop"],
         },
         SimpleType {
             name: "AngularVelocity",
             quantity: "AngularVelocity",
             unit: "rad/s",
             display_unit: "rpm",
+            only: &[],
         },
         SimpleType {
             name: "Torque",
             quantity: "Torque",
             unit: "N.m",
             display_unit: "kN.m",
+            only: &[],
         },
     ],
     enumerations: &[
@@ -89,6 +103,10 @@ pub static DESCRIPTION: Description<Values> = Description {
         Enumeration {
             name: "TopDriveModel",
             items: TOP_DRIVE_MODEL_ITEMS,
+        },
+        Enumeration {
+            name: "BitModel",
+            items: BIT_MODEL_ITEMS,
         },
     ],
     default_experiment: (0.0, 60.0, 0.01),
@@ -133,6 +151,17 @@ directly (<code>top_drive_model = kinematic</code>) or as the set point of a PI 
 top-drive inertia (<code>speed_controlled</code>); <code>torque_on_bit</code> loads the bit. Friction acts
 against the slip of the contact (v, r<sub>c</sub>ω), so rotating takes axial drag away; the stick test is
 two-dimensional. With both inputs at 0 the results are those of the axial model, bit for bit.</p>
+<p>The bit: with <code>bit_model = prescribed</code> the WOB is the <code>wob</code> input (negative: a pull on
+a stuck bit). With <code>on_bottom</code> the hole bottom starts <code>bottom_offset</code> below the bit; the bit
+pushes on it through a one-sided contact (stiffness <code>contact_stiffness</code>, damping <code>contact_damping</code>);
+the bottom deepens at the rate of the Detournay, Richard &amp; Shepherd (2008) drilling law, depth of cut
+per revolution (W − W*)/(ζ ε D<sub>bit</sub>/2) at the bit's speed (the string's plus <code>motor_speed</code>, the
+mud motor that turns the bit while the string slides); the torque on bit is Pessier &amp; Fear's
+μ<sub>b</sub> W D<sub>bit</sub>/3, reacting on the string. <code>wob_downhole</code>, <code>rop</code>, <code>hole_depth</code>,
+<code>bit_torque</code> and <code>on_bottom</code> report it. The default rock is a soft formation that drills the
+paper's 36 m/h sliding at 100 kN; a hard one is ε = 400 MPa, W* = 60 kN. Every Enumeration parameter
+has an Integer twin <code>&lt;name&gt;_index</code> holding the same value, for importers that ignore
+Enumerations (OSP libcosim).</p>
 <p>The FMU sub-steps each communication step internally (at most <code>max_time_step</code>, and at most 0.9 of
 the CFL limit). When the master sets input derivatives (<code>canInterpolateInputs</code>, orders 1 and 2)
 the inputs follow them over the step. Without them the WOB is held and the hook moves linearly

@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use fmi2::variables::finite;
 pub use fmi2::{Causality, Range, variables::find};
 
+use crate::bit::BitModel;
 use crate::config::ModelConfig;
 use crate::error::Error;
 use crate::friction::{FrictionModel, InitialFriction};
@@ -303,6 +304,34 @@ pub static REALS: &[Variable<f64>] = &[
         "m",
         "Measured depth of max_utilisation",
         max_utilisation_md
+    ),
+    real_output!(
+        "wob_downhole",
+        50,
+        "N",
+        "Weight on bit at the bit: the contact law's (bit_model = on_bottom) or the wob input (prescribed)",
+        wob_downhole
+    ),
+    real_output!(
+        "rop",
+        51,
+        "m/s",
+        "Rate of penetration: how fast the hole bottom deepens, from the drilling law (on_bottom); 0 with a prescribed WOB",
+        rop
+    ),
+    real_output!(
+        "hole_depth",
+        52,
+        "m",
+        "Depth (MD) of the hole bottom (on_bottom); prescribed: the bit's starting depth",
+        hole_depth
+    ),
+    real_output!(
+        "bit_torque",
+        53,
+        "N.m",
+        "Torque on bit: the bit-torque law mu_b WOB D_bit / 3 while the bit turns on bottom (on_bottom), else the torque_on_bit input (prescribed)",
+        bit_torque
     ),
     real_param!(
         "mu_static",
@@ -614,6 +643,78 @@ pub static REALS: &[Variable<f64>] = &[
         |v| v.config.rotation.torsional_damping
     ),
     real_param!(
+        "bottom_offset",
+        160,
+        "m",
+        "Hole bottom below the bit at the start (bit_model = on_bottom; 0 = on bottom); at most 100 m, three stands: a bit further off bottom is tripping, not drilling",
+        Range::new(0.0, 100.0),
+        |v| v.config.bit.bottom_offset
+    ),
+    real_param!(
+        "bit_diameter",
+        161,
+        "m",
+        "Bit diameter D_bit of the drilling and torque laws (8.5 in default); from slim-hole bits (3 7/8 in, 0.098 m) to 36-in spud bits (0.91 m)",
+        Range::new(0.05, 1.0),
+        |v| v.config.bit.bit_diameter
+    ),
+    real_param!(
+        "contact_stiffness",
+        162,
+        "N/m",
+        "Stiffness k of the rock under the bit (one-sided penalty contact, WOB = k penetration + c rate); 1e8 = 1 mm per 100 kN; from 1e5 (1 m per 100 kN, softer than any formation) to 1e11 (four times the bit body's own EA/L, about 2.5e10); the explicit scheme may refuse less, naming the largest stable k",
+        Range::new(1e5, 1e11),
+        |v| v.config.bit.contact_stiffness
+    ),
+    real_param!(
+        "contact_damping",
+        163,
+        "N.s/m",
+        "Damping c of the bit-rock contact, on the rate of penetration (1e5: close to the pipe's impedance 1.4e5, so a tag hardly reflects); at most 1e7, 70 times that impedance, beyond which the damper glues the bit to the rock",
+        Range::new(0.0, 1e7),
+        |v| v.config.bit.contact_damping
+    ),
+    real_param!(
+        "specific_energy",
+        164,
+        "Pa",
+        "Intrinsic specific energy eps of the rock (Detournay, Richard & Shepherd 2008 drilling law: depth of cut per revolution (WOB - wob_threshold) / (cutting_ratio eps D_bit/2)); 175 MPa = soft formation, 35.7 m/h at 100 kN and 150 rpm; hard formation 400 MPa; from 1 MPa (clay) to 2 GPa (three times the strongest rock's compressive strength)",
+        Range::new(1e6, 2e9),
+        |v| v.config.bit.specific_energy
+    ),
+    real_param!(
+        "wob_threshold",
+        165,
+        "N",
+        "WOB W* that saturates the contact of the cutters' wear flats; below it the bit does not cut (soft formation 40 kN, hard 60 kN); at most 1000 kN, above any bit's rated WOB (a 26-in bit takes about 450 kN)",
+        Range::new(0.0, 1e6),
+        |v| v.config.bit.wob_threshold
+    ),
+    real_param!(
+        "cutting_ratio",
+        166,
+        "1",
+        "Cutter force-inclination ratio zeta = tan(back rake + interface friction angle) of the drilling law (0.5-1 measured); 0.1-5 spans angles of 6-79 deg",
+        Range::new(0.1, 5.0),
+        |v| v.config.bit.cutting_ratio
+    ),
+    real_param!(
+        "bit_friction",
+        167,
+        "1",
+        "Bit-specific coefficient of sliding friction mu_b of the torque law TOB = mu_b WOB D_bit / 3 (Pessier & Fear, SPE 24584, 1992: roller cones about 0.2, PDC bits 0.5-1.5)",
+        Range::new(0.0, 2.0),
+        |v| v.config.bit.bit_friction
+    ),
+    real_param!(
+        "motor_speed",
+        168,
+        "rad/s",
+        "Speed of the downhole mud motor relative to the string, added to the string's speed at the bit (150 rpm: a positive-displacement motor at its drilling flow; 0 = no motor); at most 150 rad/s (1430 rpm), beyond turbodrills' 500-1000 rpm",
+        Range::new(0.0, 150.0),
+        |v| v.config.bit.motor_speed
+    ),
+    real_param!(
         "segment_length",
         140,
         "m",
@@ -664,6 +765,18 @@ pub const INITIAL_FRICTION_ITEMS: &[(&str, &str)] = &[
     ("slack_off", "Friction mobilised against downward motion"),
 ];
 
+/// Enumeration type of `bit_model`.
+pub const BIT_MODEL_ITEMS: &[(&str, &str)] = &[
+    (
+        "prescribed",
+        "The WOB is the wob input (negative: a pull on a stuck bit)",
+    ),
+    (
+        "on_bottom",
+        "The bit meets the hole bottom through the contact law; the WOB is an output and the bottom deepens at the drilling law's ROP",
+    ),
+];
+
 const FRICTION_MODELS: [FrictionModel; 4] = [
     FrictionModel::Static,
     FrictionModel::Rigid,
@@ -677,6 +790,7 @@ const INITIAL_FRICTIONS: [InitialFriction; 3] = [
     InitialFriction::PickUp,
     InitialFriction::SlackOff,
 ];
+const BIT_MODELS: [BitModel; 2] = [BitModel::Prescribed, BitModel::OnBottom];
 
 fn item<T: Copy>(name: &str, items: &[T], x: i32) -> Result<T, String> {
     usize::try_from(x - 1)
@@ -689,47 +803,87 @@ fn index_of<T: PartialEq>(items: &[T], x: T) -> i32 {
     items.iter().position(|i| *i == x).expect("listed") as i32 + 1
 }
 
-/// Integer variables: the enumerations (`unit` holds the enumeration type name).
+const FRICTION_MODEL: Variable<i32> = Variable {
+    name: "friction_model",
+    vr: 200,
+    causality: Causality::Parameter,
+    unit: "FrictionModel",
+    description: "Which model runs",
+    range: Some(Range::new(1, FRICTION_MODELS.len() as i32)),
+    get: |v| index_of(&FRICTION_MODELS, v.config.friction.model),
+    set: Some(|v, x| {
+        v.config.friction.model = item("friction_model", &FRICTION_MODELS, x)?;
+        Ok(())
+    }),
+};
+const INITIAL_FRICTION: Variable<i32> = Variable {
+    name: "initial_friction",
+    vr: 201,
+    causality: Causality::Parameter,
+    unit: "InitialFriction",
+    description: "Friction state of the string at rest at the start",
+    range: Some(Range::new(1, INITIAL_FRICTIONS.len() as i32)),
+    get: |v| index_of(&INITIAL_FRICTIONS, v.config.friction.initial),
+    set: Some(|v, x| {
+        v.config.friction.initial = item("initial_friction", &INITIAL_FRICTIONS, x)?;
+        Ok(())
+    }),
+};
+const TOP_DRIVE_MODEL: Variable<i32> = Variable {
+    name: "top_drive_model",
+    vr: 202,
+    causality: Causality::Parameter,
+    unit: "TopDriveModel",
+    description: "How the top of the string turns",
+    range: Some(Range::new(1, TOP_DRIVE_MODELS.len() as i32)),
+    get: |v| index_of(&TOP_DRIVE_MODELS, v.config.rotation.top_drive_model),
+    set: Some(|v, x| {
+        v.config.rotation.top_drive_model = item("top_drive_model", &TOP_DRIVE_MODELS, x)?;
+        Ok(())
+    }),
+};
+const BIT_MODEL: Variable<i32> = Variable {
+    name: "bit_model",
+    vr: 203,
+    causality: Causality::Parameter,
+    unit: "BitModel",
+    description: "How the WOB arises: the wob input, or the bit on the hole bottom (contact, drilling and bit-torque laws; needs an elastic friction_model)",
+    range: Some(Range::new(1, BIT_MODELS.len() as i32)),
+    get: |v| index_of(&BIT_MODELS, v.config.bit.bit_model),
+    set: Some(|v, x| {
+        v.config.bit.bit_model = item("bit_model", &BIT_MODELS, x)?;
+        Ok(())
+    }),
+};
+
+/// Integer variables: the enumerations (`unit` holds the enumeration type name), then
+/// their Integer twins (`<name>_index`, the same value) for importers that ignore
+/// Enumerations: OSP libcosim 0.0.x (docs/drilling.md).
 pub static INTEGERS: &[Variable<i32>] = &[
-    Variable {
-        name: "friction_model",
-        vr: 200,
-        causality: Causality::Parameter,
-        unit: "FrictionModel",
-        description: "Which model runs",
-        range: Some(Range::new(1, FRICTION_MODELS.len() as i32)),
-        get: |v| index_of(&FRICTION_MODELS, v.config.friction.model),
-        set: Some(|v, x| {
-            v.config.friction.model = item("friction_model", &FRICTION_MODELS, x)?;
-            Ok(())
-        }),
-    },
-    Variable {
-        name: "initial_friction",
-        vr: 201,
-        causality: Causality::Parameter,
-        unit: "InitialFriction",
-        description: "Friction state of the string at rest at the start",
-        range: Some(Range::new(1, INITIAL_FRICTIONS.len() as i32)),
-        get: |v| index_of(&INITIAL_FRICTIONS, v.config.friction.initial),
-        set: Some(|v, x| {
-            v.config.friction.initial = item("initial_friction", &INITIAL_FRICTIONS, x)?;
-            Ok(())
-        }),
-    },
-    Variable {
-        name: "top_drive_model",
-        vr: 202,
-        causality: Causality::Parameter,
-        unit: "TopDriveModel",
-        description: "How the top of the string turns",
-        range: Some(Range::new(1, TOP_DRIVE_MODELS.len() as i32)),
-        get: |v| index_of(&TOP_DRIVE_MODELS, v.config.rotation.top_drive_model),
-        set: Some(|v, x| {
-            v.config.rotation.top_drive_model = item("top_drive_model", &TOP_DRIVE_MODELS, x)?;
-            Ok(())
-        }),
-    },
+    FRICTION_MODEL,
+    INITIAL_FRICTION,
+    TOP_DRIVE_MODEL,
+    BIT_MODEL,
+    FRICTION_MODEL.integer_twin(
+        "friction_model_index",
+        210,
+        "friction_model as an Integer (1 static, 2 rigid, 3 elastic_constant, 4 elastic_karnopp), for importers without Enumerations (OSP libcosim); one value with friction_model",
+    ),
+    INITIAL_FRICTION.integer_twin(
+        "initial_friction_index",
+        211,
+        "initial_friction as an Integer (1 none, 2 pick_up, 3 slack_off), for importers without Enumerations (OSP libcosim); one value with initial_friction",
+    ),
+    TOP_DRIVE_MODEL.integer_twin(
+        "top_drive_model_index",
+        212,
+        "top_drive_model as an Integer (1 kinematic, 2 speed_controlled), for importers without Enumerations (OSP libcosim); one value with top_drive_model",
+    ),
+    BIT_MODEL.integer_twin(
+        "bit_model_index",
+        213,
+        "bit_model as an Integer (1 prescribed, 2 on_bottom), for importers without Enumerations (OSP libcosim); one value with bit_model",
+    ),
 ];
 
 /// Boolean variables.
@@ -755,6 +909,16 @@ pub static BOOLEANS: &[Variable<bool>] = &[
         description: "Whether any node is helically buckled: soft-string results are not trustworthy beyond helical buckling",
         range: None,
         get: |v| v.outputs.helically_buckled != 0,
+        set: None,
+    },
+    Variable {
+        name: "on_bottom",
+        vr: 311,
+        causality: Causality::Output,
+        unit: "",
+        description: "Whether the bit is on bottom: pushes on the rock (on_bottom), or a prescribed WOB above 0; false while the bit hangs free (the tag is its change to true)",
+        range: None,
+        get: |v| v.outputs.on_bottom != 0,
         set: None,
     },
     Variable {

@@ -18,13 +18,12 @@ def test_every_shipped_scenario_loads(repo, model):
     files = sorted((repo / "scenarios").rglob("*.toml"))
     assert len(files) > 10
     for path in files:
-        if "bit" in tomllib.loads(path.read_text()).get("model", {}):
-            # The bit on bottom runs in `dtd rig` only: the string FMU does not expose
-            # bit_model yet (issue 9), so the studies refuse it by name.
-            with pytest.raises(scenario.ScenarioError, match="no parameter `bit_model`"):
-                scenario.load(path, model.has)
-        else:
-            assert scenario.load(path, model.has).parameters
+        loaded = scenario.load(path, model.has)
+        assert loaded.parameters
+        bit = tomllib.loads(path.read_text()).get("model", {}).get("bit", {})
+        # The bit's fields are FMU parameters of the same names (issue 9).
+        for name, value in bit.items():
+            assert loaded.parameters[name] == value, f"{path}: {name}"
 
 
 def test_fields_map_to_fmu_parameters_with_units(tmp_path, repo, model):

@@ -558,3 +558,101 @@ def test_bit_depth_friction_intervals_and_limits_through_the_fmu(unzipped, md):
     assert sliding["buckling_margin_md"] == pytest.approx(999.0)
     heavier = initial({"steel_density": 29.05 / (math.pi / 4 * (0.127**2 - (4.276 * 0.0254) ** 2))})
     assert heavier["hook_load"] / single["hook_load"] - 1 == pytest.approx(0.013, abs=0.001)
+
+
+ON_BOTTOM = """
+name = "lowering onto bottom and drilling ahead, for the FMU comparison"
+duration = 20.0
+output_step = 0.01
+[model.friction]
+initial = "slack_off"
+[model.fluid]
+enabled = false
+[model.bit]
+bit_model = "on_bottom"
+bottom_offset = 0.2
+specific_energy = 4e8
+[hook]
+profile = "trapezoidal"
+distance = 0.8
+start = 1.0
+duration = 15.0
+ramp_time = 2.0
+"""
+BIT_OUTPUTS = ["hook_load", "wob_downhole", "rop", "hole_depth", "bit_torque", "bit_rotary_speed", "surface_torque"]
+
+
+def test_bit_on_bottom_through_the_fmu_matches_dtd_run(tmp_path, unzipped, md):
+    # The paper's well, sliding (the mud motor turns the bit, the string does not turn):
+    # the hook lowers the bit onto a bottom 0.2 m below it and drills into a hard formation.
+    # Through the FMU's bit parameters (set by name, the Enumeration by its item) and
+    # through `dtd run` on the same scenario, linear hook input on both sides: bit for bit.
+    # The hook values are dtd's own (its CSV holds every digit): the profile recomputed in
+    # Python differs by 1e-14 m, and stick/slip decisions grow that into kN within 10 s.
+    scenario = tmp_path / "on_bottom.toml"
+    scenario.write_text(ON_BOTTOM)
+    out = tmp_path / "on_bottom"
+    subprocess.run([str(DTD), "run", str(scenario), "--out", str(out)], check=True, capture_output=True)
+    reference = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
+    t, u = reference["time"], reference["hook_displacement"]
+    fmu = slave(unzipped, md)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setInteger([vr(md, "initial_friction"), vr(md, "bit_model")], [3, 2])
+    fmu.setBoolean([vr(md, "fluid_enabled")], [False])
+    fmu.setReal([vr(md, "bottom_offset"), vr(md, "specific_energy")], [0.2, 4e8])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    outputs = [vr(md, name) for name in BIT_OUTPUTS]
+    on_bottom = vr(md, "on_bottom")
+    rows, tagged = [fmu.getReal(outputs)], [fmu.getBoolean([on_bottom])[0]]
+    hook, h = vr(md, "hook_displacement"), 0.01
+    for k in range(len(t) - 1):
+        fmu.setReal([hook], [u[k]])
+        fmu.setRealInputDerivatives([hook], [1], [(u[k + 1] - u[k]) / h])
+        fmu.doStep(t[k], h)
+        rows.append(fmu.getReal(outputs))
+        tagged.append(fmu.getBoolean([on_bottom])[0])
+    fmu.terminate()
+    fmu.freeInstance()
+    rows = np.array(rows)
+    assert not tagged[0] and tagged[-1], "the bit starts off bottom and ends on it"
+    assert rows[-1, 1] > 50e3 and rows[-1, 2] > 0, "it drills: WOB and ROP at the end"
+    assert rows[-1, 3] > 2700.2, "the hole deepened below the starting bottom"
+    np.testing.assert_array_equal(np.array(tagged, dtype=float), reference["on_bottom"])
+    for column, name in enumerate(BIT_OUTPUTS):
+        np.testing.assert_array_equal(rows[:, column], reference[name], err_msg=name)
+
+
+def test_prescribed_bit_reports_its_inputs_and_the_integer_twins_set_the_enumerations(unzipped, md):
+    # Prescribed (the default): the bit outputs are the inputs, the hole does not deepen.
+    fmu = slave(unzipped, md)
+    start(fmu, md)
+    inputs = [vr(md, "wob"), vr(md, "torque_on_bit")]
+    outputs = [vr(md, n) for n in ["wob_downhole", "bit_torque", "rop", "hole_depth", "bit_velocity"]]
+    for k, (w, tob) in enumerate([(50e3, 2e3), (-1e3, 0.0), (0.0, 0.0)]):
+        fmu.setReal(inputs, [w, tob])
+        fmu.doStep(k * 0.01, 0.01)
+        wob_downhole, bit_torque, rop, hole_depth, _ = fmu.getReal(outputs)
+        assert (wob_downhole, bit_torque, rop, hole_depth) == (w, tob, 0.0, 2700.0)
+        assert fmu.getBoolean([vr(md, "on_bottom")])[0] == (w > 0)
+    fmu.freeInstance()
+    # Each Enumeration's Integer twin (for OSP libcosim) is the same value.
+    twins = {"friction_model": 4, "initial_friction": 3, "top_drive_model": 2, "bit_model": 2}
+    assert {v.name: v.type for v in md.modelVariables if v.name in twins} == dict.fromkeys(twins, "Enumeration")
+    for name, item in twins.items():
+        messages = Messages()
+        fmu = slave(unzipped, md, messages=messages)
+        index = next(v for v in md.modelVariables if v.name == f"{name}_index")
+        enumeration = next(v for v in md.modelVariables if v.name == name)
+        assert index.type == "Integer" and (index.min, index.max) == (enumeration.min, enumeration.max)
+        assert float(index.min) == 1 and float(index.max) >= item
+        fmu.setupExperiment(startTime=0.0)
+        fmu.setInteger([index.valueReference], [item])
+        fmu.enterInitializationMode()
+        assert fmu.getInteger([vr(md, name)]) == [item]
+        fmu.setInteger([vr(md, name)], [1])
+        assert fmu.getInteger([index.valueReference]) == [1]
+        with pytest.raises(FMICallException):
+            fmu.setInteger([index.valueReference], [0])
+        assert f"{name}_index = 0: outside the valid range" in messages.text()
+        fmu.freeInstance()

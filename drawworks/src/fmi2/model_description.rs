@@ -10,7 +10,7 @@ use super::variables::{BOOLEANS, CONTROL_MODE_ITEMS, INTEGERS, REALS, STRINGS, V
 pub const MODEL_IDENTIFIER: &str = "Drawworks";
 /// GUID of this model description; checked at instantiation. Change it whenever the
 /// variables change.
-pub const GUID: &str = "{c1f2a7d4-6b3e-4e8a-9f05-3d7b2c9e1a63}";
+pub const GUID: &str = "{7a3b1368-bc77-484f-aac4-a72be2be2674}";
 
 /// Everything `modelDescription.xml` says.
 pub static DESCRIPTION: Description<Values> = Description {
@@ -44,6 +44,7 @@ pub static DESCRIPTION: Description<Values> = Description {
         quantity: "Force",
         unit: "N",
         display_unit: "kN",
+        only: &[],
     }],
     enumerations: &[Enumeration {
         name: "ControlMode",

@@ -3,7 +3,7 @@
 //! dispatch are both generated from these tables (by the `fmi2` crate).
 
 use fmi2::variables::finite;
-pub use fmi2::{Causality, variables::find};
+pub use fmi2::{Causality, Range, variables::find};
 
 use crate::config::{ControlMode, DrawworksConfig};
 use crate::error::Error;
@@ -380,7 +380,8 @@ pub const CONTROL_MODE_ITEMS: &[(&str, &str)] = &[
 ];
 const CONTROL_MODES: [ControlMode; 2] = [ControlMode::SpeedCommand, ControlMode::Autodriller];
 
-/// Integer variables.
+/// Integer variables; the enumeration `control_mode` has an Integer twin for importers
+/// that ignore Enumerations (OSP libcosim 0.0.x, docs/drilling.md).
 pub static INTEGERS: &[Variable<i32>] = &[
     Variable {
         name: "lines",
@@ -409,29 +410,36 @@ pub static INTEGERS: &[Variable<i32>] = &[
             validated("wraps_per_layer", &v.config)
         }),
     },
-    Variable {
-        name: "control_mode",
-        vr: 202,
-        causality: Causality::Parameter,
-        unit: "ControlMode",
-        description: "Who sets the hook speed: the lever or the autodriller",
-        range: None,
-        get: |v| {
-            CONTROL_MODES
-                .iter()
-                .position(|m| *m == v.config.control_mode)
-                .expect("listed") as i32
-                + 1
-        },
-        set: Some(|v, x| {
-            v.config.control_mode = usize::try_from(x - 1)
-                .ok()
-                .and_then(|i| CONTROL_MODES.get(i).copied())
-                .ok_or_else(|| format!("control_mode = {x}: must be an item 1..=2"))?;
-            Ok(())
-        }),
-    },
+    CONTROL_MODE,
+    CONTROL_MODE.integer_twin(
+        "control_mode_index",
+        210,
+        "control_mode as an Integer (1 speed_command, 2 autodriller), for importers without Enumerations (OSP libcosim); one value with control_mode",
+    ),
 ];
+
+const CONTROL_MODE: Variable<i32> = Variable {
+    name: "control_mode",
+    vr: 202,
+    causality: Causality::Parameter,
+    unit: "ControlMode",
+    description: "Who sets the hook speed: the lever or the autodriller",
+    range: Some(Range::new(1, CONTROL_MODES.len() as i32)),
+    get: |v| {
+        CONTROL_MODES
+            .iter()
+            .position(|m| *m == v.config.control_mode)
+            .expect("listed") as i32
+            + 1
+    },
+    set: Some(|v, x| {
+        v.config.control_mode = usize::try_from(x - 1)
+            .ok()
+            .and_then(|i| CONTROL_MODES.get(i).copied())
+            .ok_or_else(|| format!("control_mode = {x}: must be an item 1..=2"))?;
+        Ok(())
+    }),
+};
 
 /// Boolean variables.
 pub static BOOLEANS: &[Variable<bool>] = &[
