@@ -1,25 +1,24 @@
 //! One source of truth: the checked-in `modelDescription/modelDescription.xml` is what the
 //! variable table generates, and the table itself is consistent.
 
-use dynamic_torque_drag::fmi2::model_description::{model_description_xml, variables_markdown};
-use dynamic_torque_drag::fmi2::variables::{BOOLEANS, Causality, INTEGERS, REALS, STRINGS, Values};
+use std::path::Path;
+
+use dynamic_torque_drag::fmi2::model_description::{
+    DESCRIPTION, model_description_xml, variables_markdown,
+};
+use dynamic_torque_drag::fmi2::variables::{Causality, INTEGERS, REALS, Values};
+use test_support::check_or_bless;
 
 #[test]
 fn checked_in_model_description_matches_the_variable_table() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/modelDescription/modelDescription.xml"
+    check_or_bless(
+        Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/modelDescription/modelDescription.xml"
+        )),
+        &model_description_xml(),
+        "modelDescription/modelDescription.xml drifted from src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test --test fmu_description` and review the diff",
     );
-    let checked_in = std::fs::read_to_string(path).expect("modelDescription.xml is checked in");
-    let generated = model_description_xml();
-    if std::env::var_os("DTD_BLESS").is_some() {
-        std::fs::write(path, &generated).unwrap();
-    } else {
-        assert!(
-            checked_in == generated,
-            "modelDescription/modelDescription.xml drifted from src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test --test fmu_description` and review the diff"
-        );
-    }
 }
 
 /// README.md's variable table sits between these two lines.
@@ -35,19 +34,16 @@ fn readme_variable_table_matches_the_variable_table() {
         .expect("README has the begin marker")
         + README_BEGIN.len();
     let end = readme.find(README_END).expect("README has the end marker");
-    let generated = variables_markdown();
-    if std::env::var_os("DTD_BLESS").is_some() {
-        std::fs::write(
-            path,
-            format!("{}{generated}{}", &readme[..begin], &readme[end..]),
-        )
-        .unwrap();
-    } else {
-        assert!(
-            readme[begin..end] == generated,
-            "README.md's variable table drifted from src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test --test fmu_description` and review the diff"
-        );
-    }
+    check_or_bless(
+        Path::new(path),
+        &format!(
+            "{}{}{}",
+            &readme[..begin],
+            variables_markdown(),
+            &readme[end..]
+        ),
+        "README.md's variable table drifted from src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test --test fmu_description` and review the diff",
+    );
 }
 
 #[test]
@@ -76,24 +72,7 @@ fn every_parameter_has_a_range_holding_its_default() {
 
 #[test]
 fn value_references_and_names_are_unique() {
-    let mut names: Vec<&str> = REALS.iter().map(|v| v.name).collect();
-    names.extend(INTEGERS.iter().map(|v| v.name));
-    names.extend(BOOLEANS.iter().map(|v| v.name));
-    names.extend(STRINGS.iter().map(|v| v.name));
-    let count = names.len();
-    names.sort();
-    names.dedup();
-    assert_eq!(names.len(), count, "duplicate variable names");
-    for vrs in [
-        REALS.iter().map(|v| v.vr).collect::<Vec<_>>(),
-        INTEGERS.iter().map(|v| v.vr).collect(),
-        BOOLEANS.iter().map(|v| v.vr).collect(),
-        STRINGS.iter().map(|v| v.vr).collect(),
-    ] {
-        let mut sorted = vrs.clone();
-        sorted.dedup();
-        assert_eq!(sorted.len(), vrs.len(), "duplicate value references");
-    }
+    assert_eq!(DESCRIPTION.check_unique(), Ok(()));
 }
 
 #[test]

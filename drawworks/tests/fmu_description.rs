@@ -1,44 +1,24 @@
 //! One source of truth: the checked-in `drawworks/modelDescription.xml` is what the
 //! Drawworks FMU's variables table generates, and the table itself is consistent.
 
-use drawworks::fmi2::model_description::model_description_xml;
-use drawworks::fmi2::variables::{BOOLEANS, Causality, INTEGERS, REALS, STRINGS, Values};
+use std::path::Path;
+
+use drawworks::fmi2::model_description::{DESCRIPTION, model_description_xml};
+use drawworks::fmi2::variables::{Causality, INTEGERS, REALS, Values};
+use test_support::check_or_bless;
 
 #[test]
 fn checked_in_model_description_matches_the_variable_table() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml");
-    let checked_in = std::fs::read_to_string(path).unwrap_or_default();
-    let generated = model_description_xml();
-    if std::env::var_os("DTD_BLESS").is_some() {
-        std::fs::write(path, &generated).unwrap();
-    } else {
-        assert!(
-            checked_in == generated,
-            "drawworks/modelDescription.xml drifted from drawworks/src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test -p drawworks --test fmu_description` and review the diff"
-        );
-    }
+    check_or_bless(
+        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml")),
+        &model_description_xml(),
+        "drawworks/modelDescription.xml drifted from drawworks/src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test -p drawworks --test fmu_description` and review the diff",
+    );
 }
 
 #[test]
 fn value_references_and_names_are_unique() {
-    let mut names: Vec<&str> = REALS.iter().map(|v| v.name).collect();
-    names.extend(INTEGERS.iter().map(|v| v.name));
-    names.extend(BOOLEANS.iter().map(|v| v.name));
-    names.extend(STRINGS.iter().map(|v| v.name));
-    let count = names.len();
-    names.sort();
-    names.dedup();
-    assert_eq!(names.len(), count, "duplicate variable names");
-    for mut vrs in [
-        REALS.iter().map(|v| v.vr).collect::<Vec<_>>(),
-        INTEGERS.iter().map(|v| v.vr).collect(),
-        BOOLEANS.iter().map(|v| v.vr).collect(),
-    ] {
-        let count = vrs.len();
-        vrs.sort();
-        vrs.dedup();
-        assert_eq!(vrs.len(), count, "duplicate value references");
-    }
+    assert_eq!(DESCRIPTION.check_unique(), Ok(()));
 }
 
 #[test]

@@ -711,20 +711,7 @@ mod tests {
     static PROBE: Description<()> = Description {
         model_identifier: "Probe",
         guid: "{probe}",
-        description: "",
-        generation_tool: "",
-        version: "0",
-        can_interpolate_inputs: false,
-        max_output_derivative_order: 0,
-        units: &[],
-        simple_types: &[],
-        enumerations: &[],
-        default_experiment: (0.0, 1.0, 0.1),
-        output_dependencies: &[],
-        reals: &[],
-        integers: &[],
-        booleans: &[],
-        strings: &[],
+        ..crate::model_description::tests::EMPTY
     };
 
     impl Model for Probe {

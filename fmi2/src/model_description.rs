@@ -455,3 +455,97 @@ value and the range); a legal but suspicious value is accepted with fmi2Warning 
         )
     }
 }
+
+impl<V> Description<V> {
+    /// FMI 2.0 (section 2.2.7): every variable's name is unique, and so is its value
+    /// reference within its base type (this crate declares no aliases). `Err` names the
+    /// first duplicate.
+    pub fn check_unique(&self) -> Result<(), String> {
+        let names = self.reals.iter().map(|v| v.name);
+        let names = names.chain(self.integers.iter().map(|v| v.name));
+        let names = names.chain(self.booleans.iter().map(|v| v.name));
+        let mut seen = std::collections::HashSet::new();
+        for name in names.chain(self.strings.iter().map(|v| v.name)) {
+            if !seen.insert(name) {
+                return Err(format!("variable name `{name}` is declared twice"));
+            }
+        }
+        unique_value_references("Real", self.reals)?;
+        unique_value_references("Integer", self.integers)?;
+        unique_value_references("Boolean", self.booleans)?;
+        unique_value_references("String", self.strings)
+    }
+}
+
+/// Every value reference of `table` (the variables of base type `kind`) is unique.
+fn unique_value_references<T, V>(kind: &str, table: &[Variable<T, V>]) -> Result<(), String> {
+    let mut seen = std::collections::HashMap::new();
+    for v in table {
+        if let Some(other) = seen.insert(v.vr, v.name) {
+            return Err(format!(
+                "{kind} value reference {} is both `{other}` and `{}`",
+                v.vr, v.name
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// A description without variables, for the crate's tests.
+    pub(crate) const EMPTY: Description<()> = Description {
+        model_identifier: "M",
+        guid: "{0}",
+        description: "",
+        generation_tool: "",
+        version: "0",
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        units: &[],
+        simple_types: &[],
+        enumerations: &[],
+        default_experiment: (0.0, 1.0, 0.1),
+        output_dependencies: &[],
+        reals: &[],
+        integers: &[],
+        booleans: &[],
+        strings: &[],
+    };
+
+    fn real(name: &'static str, vr: u32) -> Variable<f64, ()> {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Output,
+            unit: "",
+            description: "",
+            range: None,
+            get: |_| 0.0,
+            set: None,
+        }
+    }
+
+    fn description(reals: &'static [Variable<f64, ()>]) -> Description<()> {
+        Description { reals, ..EMPTY }
+    }
+
+    #[test]
+    fn duplicate_names_and_value_references_are_found() {
+        let distinct = Box::leak(Box::new([real("a", 1), real("b", 2), real("c", 3)]));
+        assert_eq!(description(distinct).check_unique(), Ok(()));
+        // Not neighbours: a check that only compares adjacent entries misses these.
+        let same_vr = Box::leak(Box::new([real("a", 1), real("b", 2), real("c", 1)]));
+        assert_eq!(
+            description(same_vr).check_unique(),
+            Err("Real value reference 1 is both `a` and `c`".into())
+        );
+        let same_name = Box::leak(Box::new([real("a", 1), real("b", 2), real("a", 3)]));
+        assert_eq!(
+            description(same_name).check_unique(),
+            Err("variable name `a` is declared twice".into())
+        );
+    }
+}
