@@ -11,19 +11,16 @@ import sys
 import time as clock
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
+import matplotlib.pyplot as plt  # noqa: E402
 from dtd_fmu import ROOT, Fmu  # noqa: E402
 from hook_profiles import parabolic, trapezoidal  # noqa: E402
 from paper_cases import HOOK_STOPS, RAMP, STOP, TRIP, drilling, oscillation, stable, trip  # noqa: E402
 
 DOCS = ROOT / "docs"
-FIGURES = DOCS / "figures"
 PAPER = {"wob100": 212e3, "wob50": 280e3, "wob100_50sin": 306e3, "wob100_25sin": 244e3}
 DRILLING = {
     "wob100": (100e3, 0.0, 1.0, "WOB 100 kN"),
@@ -43,12 +40,6 @@ def timed(fmu, label, case, stop=STOP):
     result = fmu.run(*case, stop)
     RUNTIMES[label] = result.wall_time
     return result
-
-
-def save(fig, name):
-    fig.tight_layout()
-    fig.savefig(FIGURES / name, dpi=90)
-    plt.close(fig)
 
 
 def hook_load_axes(ax, title):

@@ -6,18 +6,15 @@ import sys
 import tomllib
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
+import matplotlib.pyplot as plt  # noqa: E402
 from dtd_fmu import ROOT, Fmu  # noqa: E402
 from hook_profiles import trapezoidal  # noqa: E402
 
 SCENARIO = ROOT / "scenarios" / "trip_out_pumps.toml"
-FIGURES = ROOT / "docs" / "figures"
 
 
 def load(path=SCENARIO):
@@ -76,8 +73,7 @@ def main():
     for ax in (a, b, c):
         ax.grid(True)
         ax.legend()
-    fig.tight_layout()
-    fig.savefig(FIGURES / "pumps_trip_out.png", dpi=90)
+    save(fig, "pumps_trip_out.png")
     print(f"wrote {FIGURES / 'pumps_trip_out.png'} and .csv")
 
 

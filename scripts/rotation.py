@@ -4,42 +4,38 @@ scenarios (scenarios/rotation/) and their non-turning counterparts, and plots th
 Usage: .venv/bin/python scripts/rotation.py   (after `cargo build --release --bins`)
 """
 
-import csv
 import json
 import math
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
 import matplotlib.pyplot as plt  # noqa: E402
+import dtd_cli  # noqa: E402
+from dtd_cli import ROOT  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
-DTD = ROOT / "target" / "release" / "dtd"
-FIGURES = ROOT / "docs" / "figures"
 RPM = 30.0 / math.pi
-
-
-def run(scenario, out):
-    """Runs `dtd run` and returns the time series as a dict of columns."""
-    subprocess.run([str(DTD), "run", str(ROOT / scenario), "--out", str(out)], check=True, capture_output=True)
-    with open(out / "timeseries.csv") as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 
 def static_torque(scenario):
     """The soft-string rotating surface torque `dtd static` prints [N·m]."""
-    text = subprocess.run([str(DTD), "static", str(ROOT / scenario)], check=True, capture_output=True, text=True).stdout
-    line = next(line for line in text.splitlines() if "rotating surface torque" in line)
-    return float(line.split()[3]) * 1e3
+    return dtd_cli.static_value(ROOT / scenario, "rotating surface torque")
 
 
 def window(series, key, start):
+    """The samples of `key` from `start` [s] on."""
     return [x for t, x in zip(series["time"], series[key]) if t >= start]
+
+
+def mean(xs):
+    return sum(xs) / len(xs)
+
+
+def plot_kilo(ax, series, key, **style):
+    """`key` [k-units] of `series` versus time."""
+    ax.plot(series["time"], [x / 1e3 for x in series[key]], **style)
 
 
 def slips(series):
@@ -67,57 +63,53 @@ def main():
             "as_narrow": "scenarios/rotation/aarsnes_shor_well_b.toml",
             "as_wide": "scenarios/rotation/aarsnes_shor_well_b_wide_band.toml",
         }
-        s = {name: run(path, tmp / name) for name, path in cases.items()}
+        s = {name: dtd_cli.run(ROOT / path, tmp / name) for name, path in cases.items()}
 
     # Drilling: sliding versus rotating.
     fig, ax = plt.subplots(3, 1, figsize=(10, 10), sharex=True)
     for name, label in [("drilling_sliding", "sliding (not turning)"), ("drilling_60rpm", "rotating at 60 rpm")]:
-        ax[0].plot(s[name]["time"], [x / 1e3 for x in s[name]["hook_load"]], label=label)
+        plot_kilo(ax[0], s[name], "hook_load", label=label)
     ax[0].set_ylabel("hook load [kN]")
     ax[0].legend()
     ax[0].set_title("Paper's drilling case, WOB 100 kN, ROP 36 m/h: sliding and rotating at 60 rpm")
     r = s["drilling_60rpm"]
-    ax[1].plot(r["time"], [x / 1e3 for x in r["surface_torque"]], color="C1")
+    plot_kilo(ax[1], r, "surface_torque", color="C1")
     ax[1].set_ylabel("surface torque [kN·m]")
     ax[2].plot(r["time"], [x * RPM for x in r["top_drive_speed"]], label="top drive")
     ax[2].plot(r["time"], [x * RPM for x in r["bit_rotary_speed"]], label="bit")
     ax[2].set_ylabel("rotary speed [rpm]")
     ax[2].set_xlabel("time [s]")
     ax[2].legend()
-    fig.tight_layout()
-    fig.savefig(FIGURES / "rotation_drilling_wob100_60rpm.png", dpi=90)
-    plt.close(fig)
+    save(fig, "rotation_drilling_wob100_60rpm.png")
     for name in ["drilling_sliding", "drilling_60rpm"]:
         last = window(s[name], "hook_load", 40.0)
-        numbers[name] = {"hook_load_40_60_mean": sum(last) / len(last), "hook_load_40_60_range": max(last) - min(last)}
+        numbers[name] = {"hook_load_40_60_mean": mean(last), "hook_load_40_60_range": max(last) - min(last)}
     torque = window(s["drilling_60rpm"], "surface_torque", 40.0)
-    numbers["drilling_60rpm"].update(surface_torque_40_60_mean=sum(torque) / len(torque), surface_torque_40_60_range=max(torque) - min(torque))
+    numbers["drilling_60rpm"].update(surface_torque_40_60_mean=mean(torque), surface_torque_40_60_range=max(torque) - min(torque))
     numbers["drilling_60rpm"]["static_rotating_torque"] = static_torque(cases["drilling_60rpm"])
 
     # Trip out: not turning versus turning.
     fig, ax = plt.subplots(2, 1, figsize=(10, 7.5), sharex=True)
     for name, label in [("trip_out", "not turning"), ("trip_out_60rpm", "turning at 60 rpm")]:
-        ax[0].plot(s[name]["time"], [x / 1e3 for x in s[name]["hook_load"]], label=label)
+        plot_kilo(ax[0], s[name], "hook_load", label=label)
     ax[0].set_ylabel("hook load [kN]")
     ax[0].legend()
     ax[0].set_title("Paper's trapezoidal trip out (10 m in 20 s), no fluid: with and without rotation")
     r = s["trip_out_60rpm"]
-    ax[1].plot(r["time"], [x / 1e3 for x in r["surface_torque"]], color="C1")
+    plot_kilo(ax[1], r, "surface_torque", color="C1")
     ax[1].set_ylabel("surface torque [kN·m]")
     ax[1].set_xlabel("time [s]")
-    fig.tight_layout()
-    fig.savefig(FIGURES / "rotation_trip_out_60rpm.png", dpi=90)
-    plt.close(fig)
+    save(fig, "rotation_trip_out_60rpm.png")
     for name in ["trip_out", "trip_out_60rpm"]:
         hl = s[name]["hook_load"]
         cruise = [x for t, x in zip(s[name]["time"], hl) if 10.0 <= t <= 20.0]
-        numbers[name] = {"initial": hl[0], "peak": max(hl), "cruise_mean": sum(cruise) / len(cruise), "final": hl[-1]}
+        numbers[name] = {"initial": hl[0], "peak": max(hl), "cruise_mean": mean(cruise), "final": hl[-1]}
     numbers["trip_out_60rpm"]["surface_torque_final"] = s["trip_out_60rpm"]["surface_torque"][-1]
 
     # Aarsnes & Shor well B.
     fig, ax = plt.subplots(2, 1, figsize=(10, 7.5), sharex=True)
     for name, label in [("as_narrow", "band δ = 1e-4 m/s (ours)"), ("as_wide", "band 0.11 m/s (= their 1.5 rad/s)")]:
-        ax[0].plot(s[name]["time"], [x / 1e3 for x in s[name]["surface_torque"]], label=label)
+        plot_kilo(ax[0], s[name], "surface_torque", label=label)
         ax[1].plot(s[name]["time"], [x * RPM for x in s[name]["bit_rotary_speed"]], label=label)
     t_bo, f_ratio = 19.53e3, 0.65
     for value, label in [(t_bo, "A&S break-off ∫μ_s q g sin φ r ds"), (t_bo * (2 * f_ratio - 1), "A&S minimum T_bo (2 f − 1)")]:
@@ -128,9 +120,7 @@ def main():
     ax[0].set_title("Aarsnes & Shor (2018) well B, off bottom at 40 rpm, stiff speed-controlled top drive")
     ax[1].set_ylabel("bit speed [rpm]")
     ax[1].set_xlabel("time [s]")
-    fig.tight_layout()
-    fig.savefig(FIGURES / "rotation_aarsnes_shor_well_b.png", dpi=90)
-    plt.close(fig)
+    save(fig, "rotation_aarsnes_shor_well_b.png")
     for name in ["as_narrow", "as_wide"]:
         torque = window(s[name], "surface_torque", 10.0)
         speed = window(s[name], "bit_rotary_speed", 10.0)

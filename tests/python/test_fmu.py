@@ -19,10 +19,10 @@ from fmpy.validation import validate_fmu
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
+import dtd_cli  # noqa: E402
 from hook_profiles import trapezoidal  # noqa: E402
 
 FMU = ROOT / "target" / "fmu" / "DynamicTorqueDrag.fmu"
-DTD = ROOT / "target" / "release" / "dtd"
 
 TRIP_OUT = """
 name = "trip out for the FMU comparison"
@@ -95,10 +95,7 @@ def start(fmu, md, parameters=None):
 def dtd_run(tmp_path, interpolation, duration):
     scenario = tmp_path / "trip.toml"
     scenario.write_text(TRIP_OUT.format(interpolation=interpolation, duration=duration))
-    out = tmp_path / "out"
-    subprocess.run([str(DTD), "run", str(scenario), "--out", str(out)], check=True, capture_output=True)
-    data = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
-    return data
+    return dtd_cli.run(scenario, tmp_path / "out")
 
 
 def trip_signal(t):
@@ -411,8 +408,7 @@ def test_string_file_from_resources_matches_dtd(tmp_path, unzipped, md):
         'name = "x"\nduration = 1.0\n[model.string]\nstring_file = "%s"\n[hook]\nprofile = "still"\n'
         % (ROOT / "resources" / "example_string.csv")
     )
-    out = subprocess.run([str(DTD), "static", str(scenario)], check=True, capture_output=True, text=True).stdout
-    pick_up = float(next(line for line in out.splitlines() if "pick-up" in line).split()[1]) * 1e3
+    pick_up = dtd_cli.static_value(scenario, "pick-up")
     assert abs(load - pick_up) < 1e-4 * pick_up, (load, pick_up)
 
 
@@ -497,8 +493,7 @@ def test_rotation_through_the_fmu_matches_dtd_run(tmp_path, unzipped, md):
     scenario = tmp_path / "turn.toml"
     scenario.write_text(TURNING)
     out = tmp_path / "turn"
-    subprocess.run([str(DTD), "run", str(scenario), "--out", str(out)], check=True, capture_output=True)
-    reference = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
+    reference = dtd_cli.run(scenario, out)
     assert (out / "torque.png").exists()
     t = reference["time"]
     speed = np.interp(t, [0.0, 2.0], [0.0, 2.0 * math.pi])
@@ -591,9 +586,7 @@ def test_bit_on_bottom_through_the_fmu_matches_dtd_run(tmp_path, unzipped, md):
     # Python differs by 1e-14 m, and stick/slip decisions grow that into kN within 10 s.
     scenario = tmp_path / "on_bottom.toml"
     scenario.write_text(ON_BOTTOM)
-    out = tmp_path / "on_bottom"
-    subprocess.run([str(DTD), "run", str(scenario), "--out", str(out)], check=True, capture_output=True)
-    reference = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
+    reference = dtd_cli.run(scenario, tmp_path / "on_bottom")
     t, u = reference["time"], reference["hook_displacement"]
     fmu = slave(unzipped, md)
     fmu.setupExperiment(startTime=0.0)

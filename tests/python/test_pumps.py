@@ -2,7 +2,6 @@
 gives what `dtd run` gives for the scenario's pump profile, the pressures are outputs, and
 a state rolled back across a pump change restores the pumps-off results."""
 
-import subprocess
 import sys
 from pathlib import Path
 
@@ -12,13 +11,12 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
+import dtd_cli  # noqa: E402
 from dtd_fmu import Fmu  # noqa: E402
 import pumps  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "tests" / "python"))
 from test_fmu import Messages  # noqa: E402
-
-DTD = ROOT / "target" / "release" / "dtd"
 
 
 @pytest.fixture(scope="module")
@@ -29,9 +27,7 @@ def fmu():
 
 
 def test_pump_profile_through_the_fmu_input_matches_dtd_run(tmp_path, fmu):
-    out = tmp_path / "out"
-    subprocess.run([str(DTD), "run", str(pumps.SCENARIO), "--out", str(out)], check=True, capture_output=True)
-    reference = np.genfromtxt(out / "timeseries.csv", delimiter=",", names=True)
+    reference = dtd_cli.run(pumps.SCENARIO, tmp_path / "out")
     parameters, hook, pump, duration, _ = pumps.load()
     result = fmu.run(parameters, hook, lambda t: 0 * t, duration, pump=pump)
     np.testing.assert_allclose(reference["time"], result.time, atol=1e-9)
