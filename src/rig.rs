@@ -340,7 +340,7 @@ impl RigFile {
         let mut rig = self.build()?;
         let outputs = (s.duration / s.output_step).round().max(1.0) as usize;
         let h = s.duration / outputs as f64;
-        let per_output = (h / rig.string.time_step() * (1.0 - 1e-12)).ceil().max(1.0);
+        let per_output = fmi2::substeps(h, rig.string.time_step());
         let dt = h / per_output;
         let d = &s.driller;
         let mut series = Vec::with_capacity(outputs + 1);

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{rig_scenario, wave_speed};
+use common::{build, rig_scenario, wave_speed};
 use drawworks::GRAVITY_M_S2;
 use drawworks::tackle::hoisting_efficiency;
 use dynamic_torque_drag::drillstring::Section;
@@ -154,4 +154,45 @@ fn the_string_hook_is_the_block() {
     let (s, d) = (rig.string.outputs(), rig.drawworks.outputs());
     assert!(d.hook_displacement > 2.0);
     assert!((s.hook_displacement - d.hook_displacement).abs() < 1e-12);
+}
+
+#[test]
+fn a_masters_jittering_clock_gives_both_models_the_same_steps() {
+    // libcosim hands over t_{k+1} − t_k in floating point: from 8 s on that exceeds 1 ms by
+    // 1.8e-12 relative every 3-4 steps, which used to add a sub-step (docs/rig.md §9).
+    // Stepped with those step sizes (k from 8 s on), the string pulled up at 0.5 m/s and the
+    // drawworks hoisting it must equal the same models stepped with exactly 1 ms: the
+    // sub-step scheme is the same, only the last bits of dt differ.
+    let h = 1e-3;
+    let jittered = |k: usize| (k + 8001) as f64 * h - (k + 8000) as f64 * h;
+    assert!((0..20).any(|k| jittered(k) > h * (1.0 + 1e-12)));
+    let config = dynamic_torque_drag::ModelConfig::default();
+    let mut exact = build(&config, 0.0);
+    let mut clock = exact.clone();
+    let mut drawworks = drawworks::Drawworks::new(drawworks::DrawworksConfig::default()).unwrap();
+    drawworks.initialize(exact.outputs().hook_load).unwrap();
+    let mut drawworks_clock = drawworks.clone();
+    for k in 0..1000 {
+        let hook = -0.5 * (k + 1) as f64 * h;
+        let input = dynamic_torque_drag::StepInput::ramp_to(hook, 0.0);
+        exact.advance(h, &input).unwrap();
+        clock.advance(jittered(k), &input).unwrap();
+        let (a, b) = (exact.outputs().hook_load, clock.outputs().hook_load);
+        assert!((a - b).abs() < 1e-6 * a, "step {k}: {a} vs {b}");
+        let lever = drawworks::StepInputs {
+            hook_load: a,
+            hook_load_rate: 0.0,
+            hook_speed_command: -0.5,
+            brake_engaged: false,
+            wob_setpoint: 0.0,
+            string_in_slips: false,
+        };
+        drawworks.step(h, &lever).unwrap();
+        drawworks_clock.step(jittered(k), &lever).unwrap();
+        let (x, y) = (drawworks.outputs(), drawworks_clock.outputs());
+        assert!(
+            (x.line_force - y.line_force).abs() < 1e-6 * x.line_force,
+            "step {k}"
+        );
+    }
 }

@@ -236,7 +236,7 @@ impl Drawworks {
         finite("hook_load_rate", inputs.hook_load_rate)?;
         finite("hook_speed_command", inputs.hook_speed_command)?;
         finite("wob_setpoint", inputs.wob_setpoint)?;
-        let steps = ((h / self.dt_max) * (1.0 - 1e-12)).ceil().max(1.0);
+        let steps = fmi2::substeps(h, self.dt_max);
         let dt = h / steps;
         let before = self.state.clone();
         for j in 0..steps as usize {

@@ -86,7 +86,7 @@ def test_libcosim_hook_load_within_1_percent_of_the_native_rig(runs, native, ms)
     assert error["max_rel"] < 0.01, error
 
 
-@pytest.mark.parametrize("ms", [5, 10, 20])
+@pytest.mark.parametrize("ms", [1, 2, 5, 10, 20])
 def test_libcosim_and_fmpy_master_agree(runs, ms):
     """Same Jacobi scheme, same values: the two masters give the same rig."""
     a, b = runs[("libcosim", ms)], runs[("fmpy", ms)][1:]
@@ -106,13 +106,10 @@ def test_10_ms_steps_within_1_percent(runs, native, master):
     assert rig_masters.hook_load_error(series, native)["max_rel"] < 0.01
 
 
-@pytest.mark.xfail(
-    reason="libcosim at 1 and 2 ms: a 156 Hz oscillation grows from about 8 s until the "
-    "hook load turns negative (docs/rig.md, 'What the masters did'); not understood yet",
-    strict=False,
-)
 @pytest.mark.parametrize("ms", [1, 2])
 def test_libcosim_small_steps_within_1_percent(runs, native, ms):
+    """libcosim's step sizes jitter by an ulp of the time; both FMUs take the same
+    sub-steps for them (fmi2::substeps), so the 156 Hz blow-up of docs/rig.md §9 is gone."""
     series = runs[("libcosim", ms)]
     assert not isinstance(series, BaseException), series
     assert rig_masters.hook_load_error(series, native)["max_rel"] < 0.01
