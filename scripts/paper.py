@@ -33,16 +33,19 @@ RUNTIMES = {}
 
 
 def kn(x):
+    """Newtons to kilonewtons, elementwise."""
     return np.asarray(x) / 1e3
 
 
 def timed(fmu, label, case, stop=STOP):
+    """Runs `case` through the FMU to `stop`, recording its wall time under `label`."""
     result = fmu.run(*case, stop)
     RUNTIMES[label] = result.wall_time
     return result
 
 
 def hook_load_axes(ax, title):
+    """Labels, titles, grids and adds the legend of a hook-load-versus-time axes."""
     ax.set_xlabel("time [s]")
     ax.set_ylabel("hook load [kN]")
     ax.set_title(title)
@@ -54,6 +57,7 @@ def hook_load_axes(ax, title):
 
 
 def figure5():
+    """Fig. 5: the trapezoidal and parabolic hook modes' displacement, velocity and acceleration."""
     t = np.linspace(0, STOP, 6001)
     fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
     for mode in ["trapezoidal", "parabolic"]:
@@ -73,6 +77,8 @@ def figure5():
 
 
 def trip_figures(fmu, direction, numbers):
+    """The trip figures (Figs. 6-14) of `direction` "out" or "in": every friction model and hook
+    mode, with and without fluid; their numbers into `numbers`."""
     d = "out" if direction == "out" else "in"
     first = 6 if d == "out" else 11
     word = "Tripping out" if d == "out" else "Tripping in"
@@ -171,6 +177,7 @@ def static_sliding(fmu, wob, mu, fluid=True, **extra):
 
 
 def calibrate(fmu):
+    """Friction calibrations A, B1 and B2 against the paper's drilling hook loads (static soft string)."""
     cal = {"frictionless_wob100": static_sliding(fmu, 100e3, 0.0), "frictionless_wob50": static_sliding(fmu, 50e3, 0.0)}
     # A: one friction factor, the stated string, in mud (and in air, for comparison).
     for fluid in [True, False]:
@@ -222,6 +229,7 @@ def buoyancy(fmu, cal):
 
 
 def drilling_runs(fmu, cal, numbers):
+    """Figs. 15-19: the drilling cases with each calibration; their stable hook loads into `numbers`."""
     sets = {
         "A": dict(mu_dynamic=cal["A_mud"]["mu"]),
         "B1": dict(mu_dynamic=cal["B1"]["mu"]),
@@ -265,6 +273,7 @@ def drilling_runs(fmu, cal, numbers):
 
 
 def sensitivity(fmu, mu, quick):
+    """Stable drilling hook load versus the Karnopp band δ, μs/μd and the time step (Fig. 20)."""
     deltas = [1e-5, 1e-4, 1e-3, 1e-2, 5e-2] if quick else [1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 2e-2, 5e-2]
     table = {}
     for case in ["wob100_50sin", "wob100_25sin"]:
@@ -291,6 +300,7 @@ def sensitivity(fmu, mu, quick):
 
 
 def convergence(fmu, mu):
+    """Trip-out and drilling results on three meshes and two time steps."""
     rows = []
     for ds in [9.0, 4.5, 2.25]:
         for dt in [2e-4, 1e-4]:
@@ -307,6 +317,7 @@ def convergence(fmu, mu):
 
 
 def write_scenarios(cal):
+    """Writes scenarios/calibrated/: each drilling case with each calibration."""
     folder = ROOT / "scenarios" / "calibrated"
     folder.mkdir(parents=True, exist_ok=True)
     for name in ["A", "B1", "B2"]:
@@ -326,6 +337,7 @@ def write_scenarios(cal):
 
 
 def main():
+    """Runs everything and writes docs/results.json and docs/validation.md."""
     parser = argparse.ArgumentParser()
     parser.add_argument("--quick", action="store_true")
     args = parser.parse_args()

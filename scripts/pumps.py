@@ -40,6 +40,7 @@ def load(path=SCENARIO):
 
 
 def main():
+    """Runs the trip with the pumps as scheduled and off; writes the figure and the CSV."""
     parameters, hook, pump, duration, name = load()
     fmu = Fmu()
     try:

@@ -3,14 +3,17 @@ paper's claim or number beside ours, agree or disagree, and why."""
 
 
 def kn(x):
+    """A force [N] as kilonewtons with one decimal."""
     return f"{x / 1e3:.1f}"
 
 
 def verdict(ok):
+    """The report's word for a comparison."""
     return "agree" if ok else "**disagree**"
 
 
 def trip_section(n, d):
+    """The Markdown section of the trips out (`d` = "out") or in, from the numbers `n`."""
     word = "out" if d == "out" else "in"
     first = 6 if d == "out" else 11
     k = {key.split("|", 1)[1]: v for key, v in n.items() if key.startswith(f"trip_{d}|")}
@@ -72,6 +75,7 @@ def trip_section(n, d):
 
 
 def write_report(r, path):
+    """Writes the validation report from the results `r` of scripts/paper.py to `path`."""
     n, cal, conv, sens, deltas = r["numbers"], r["calibration"], r["convergence"], r["sensitivity"], r["deltas"]
     paper = {"wob100": 212e3, "wob50": 280e3, "wob100_50sin": 306e3, "wob100_25sin": 244e3}
     names = {"wob100": "WOB 100 kN", "wob50": "WOB 50 kN", "wob100_50sin": "100 + 50 sin(2πt) kN",

@@ -30,6 +30,7 @@ def window(series, key, start):
 
 
 def mean(xs):
+    """The arithmetic mean."""
     return sum(xs) / len(xs)
 
 
@@ -51,6 +52,7 @@ def slips(series):
 
 
 def main():
+    """Runs the cases, writes the figures and docs/rotation.json."""
     FIGURES.mkdir(parents=True, exist_ok=True)
     numbers = {}
     with tempfile.TemporaryDirectory() as tmp:

@@ -21,10 +21,12 @@ DISTANCE, START, DURATION, RAMP, STOP, STEP = -10.0, 5.0, 20.0, 2.0, 60.0, 0.01
 
 
 def hook(t):
+    """The hook displacement [m, + down] of the trip out at time `t` [s]."""
     return trapezoidal(t, DISTANCE, START, DURATION, RAMP)[0]
 
 
 def main():
+    """Simulates the FMU given first on the command line; writes hook_load.csv and .png into the folder given second."""
     fmu, out = sys.argv[1], Path(sys.argv[2])
     out.mkdir(parents=True, exist_ok=True)
     t = np.arange(0.0, STOP + STEP / 2, STEP)

@@ -42,6 +42,7 @@ ramp_time = 2.0
 
 @pytest.fixture(scope="session")
 def unzipped(tmp_path_factory):
+    """The built FMU, unpacked once per session."""
     assert FMU.exists(), "build the FMU first: cargo run --release -p fmu_build"
     folder = extract(str(FMU), str(tmp_path_factory.mktemp("fmu")))
     yield folder
@@ -50,10 +51,12 @@ def unzipped(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def md():
+    """The built FMU's model description."""
     return read_model_description(str(FMU))
 
 
 def vr(md, name):
+    """The value reference of the variable `name`."""
     return next(v.valueReference for v in md.modelVariables if v.name == name)
 
 
@@ -74,6 +77,7 @@ class Messages:
 
 
 def slave(unzipped, md, name="dtd", messages=None):
+    """An instantiated FMU (its log into `messages`, when given)."""
     fmu = FMU2Slave(
         guid=md.guid,
         unzipDirectory=unzipped,
@@ -85,6 +89,7 @@ def slave(unzipped, md, name="dtd", messages=None):
 
 
 def start(fmu, md, parameters=None):
+    """Sets the Real `parameters` (name: value) and runs the initialization."""
     fmu.setupExperiment(startTime=0.0)
     for name, value in (parameters or {}).items():
         fmu.setReal([vr(md, name)], [value])
@@ -93,6 +98,7 @@ def start(fmu, md, parameters=None):
 
 
 def dtd_run(tmp_path, interpolation, duration):
+    """`dtd run` of the trip-out scenario with the given input interpolation and duration: its time series."""
     scenario = tmp_path / "trip.toml"
     scenario.write_text(TRIP_OUT.format(interpolation=interpolation, duration=duration))
     return dtd_cli.run(scenario, tmp_path / "out")
@@ -152,6 +158,7 @@ def test_input_derivatives_match_dtd_linear_interpolation(tmp_path, unzipped, md
 
 
 def run_steps(fmu, md, steps, h=0.01, t0=0.0):
+    """Steps a trip out at 0.5 m/s after 0.5 s from `t0` in steps `h`: the hook load after each step."""
     hook, load = vr(md, "hook_displacement"), vr(md, "hook_load")
     loads = []
     for k in range(steps):
@@ -223,6 +230,7 @@ def test_state_rollback_repeats_bit_identical(unzipped, md):
 
 
 def refused(call, messages, expected):
+    """`call` raises an FMI error and the log holds `expected`."""
     with pytest.raises(FMICallException):
         call()
     assert expected in messages.text(), messages.text()

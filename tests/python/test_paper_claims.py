@@ -19,6 +19,7 @@ PAPER_MU = 0.2
 
 @pytest.fixture(scope="module")
 def run():
+    """Runs a trip or drilling case through the FMU, once per set of arguments."""
     fmu = Fmu()
 
     @lru_cache(maxsize=None)
@@ -31,6 +32,7 @@ def run():
 
 
 def while_moving(r):
+    """Mask of the samples of `r` while the hook cruises (between its ramps)."""
     return (r.time > TRIP["start"] + RAMP) & (r.time < HOOK_STOPS - RAMP)
 
 

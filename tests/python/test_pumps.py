@@ -21,6 +21,7 @@ from test_fmu import Messages  # noqa: E402
 
 @pytest.fixture(scope="module")
 def fmu():
+    """The built FMU, unpacked once for the module."""
     f = Fmu()
     yield f
     f.close()
