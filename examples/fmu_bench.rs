@@ -1,9 +1,14 @@
 //! Speed through the real FMU (issue 10), loaded by the `fmi` crate: the paper's trip-out
-//! case at 10 ms communication steps, and the cost per `fmi2DoStep` beyond the physics
-//! at 1 ms steps (the FMU's CPU time minus the library's for the same steps and inputs).
+//! case at 10 ms and 1 ms communication steps against the physics alone, all in the same
+//! run, and the cost per `fmi2DoStep` beyond the physics. "Physics alone" is the library
+//! advancing the same time steps in calls of 1 s, so that its per-call work (outputs,
+//! friction-state classification) is spread over 5000 time steps. Each figure is the
+//! smallest CPU time of the thread over a few repetitions (the machine is shared).
 //!
-//! `cargo run --release -p fmu_build && cargo run --release --example fmu_bench`
+//! `cargo run --release -p fmu_build && cargo run --release --example fmu_bench [FMU]`
+//! (another FMU file, say an earlier build, in place of the one just built).
 
+use std::ffi::CString;
 use std::path::Path;
 
 use dynamic_torque_drag::kernel::thread_cpu_time;
@@ -12,6 +17,7 @@ use dynamic_torque_drag::{ModelConfig, StepInput};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::import;
+use fmi::schema::fmi2::{Causality, ScalarVariableElement};
 use fmi::traits::FmiImport;
 
 /// The bench's hook motion: 10 m up over 20 s from 5 s, 2 s ramps.
@@ -21,13 +27,43 @@ const HOOK: HookProfile = HookProfile::Trapezoidal {
     duration: 20.0,
     ramp_time: 2.0,
 };
+/// Simulated time of every run [s].
+const DURATION: f64 = 20.0;
+/// Repetitions of every run; the fastest counts.
+const REPEATS: usize = 3;
 
 fn cpu() -> f64 {
     thread_cpu_time().expect("/proc/thread-self/schedstat")
 }
 
-/// CPU time [s] of `duration` s through the FMU at steps of `h`.
-fn through_fmu(import: &Fmi2Import, duration: f64, h: f64) -> f64 {
+/// What the master reads after every step.
+#[derive(Clone, Copy, PartialEq)]
+enum Reads {
+    /// The hook load only, as a drawworks coupling does.
+    HookLoad,
+    /// Every output, as an observer that records everything does.
+    Everything,
+}
+
+/// The output value references of `import`: (reals, booleans, strings).
+fn outputs(import: &Fmi2Import) -> (Vec<u32>, Vec<u32>, Vec<u32>) {
+    let mut found = (Vec::new(), Vec::new(), Vec::new());
+    for v in &import.model_description().model_variables.variables {
+        if v.causality != Causality::Output {
+            continue;
+        }
+        match v.elem {
+            ScalarVariableElement::Real(_) => found.0.push(v.value_reference),
+            ScalarVariableElement::Boolean(_) => found.1.push(v.value_reference),
+            ScalarVariableElement::String => found.2.push(v.value_reference),
+            _ => panic!("output {} of an unexpected type", v.name),
+        }
+    }
+    found
+}
+
+/// CPU time [s] of [`DURATION`] through the FMU at steps of `h`, reading `reads`.
+fn through_fmu(import: &Fmi2Import, h: f64, reads: Reads) -> f64 {
     let vr = |name: &str| {
         let vars = &import.model_description().model_variables.variables;
         vars.iter()
@@ -36,56 +72,85 @@ fn through_fmu(import: &Fmi2Import, duration: f64, h: f64) -> f64 {
             .value_reference
     };
     let (hook, load) = (vr("hook_displacement"), vr("hook_load"));
+    let (reals, booleans, strings) = match reads {
+        Reads::HookLoad => (vec![load], Vec::new(), Vec::new()),
+        Reads::Everything => outputs(import),
+    };
+    let mut real_values = vec![0.0; reals.len()];
+    let mut boolean_values = vec![0; booleans.len()];
+    let mut string_values = vec![CString::default(); strings.len()];
     let mut cs = import
         .instantiate_cs("bench", false, false)
         .expect("instantiate");
     cs.setup_experiment(None, 0.0, None).unwrap();
     cs.enter_initialization_mode().unwrap();
     cs.exit_initialization_mode().unwrap();
-    let steps = (duration / h).round() as usize;
-    let mut value = [0.0];
+    let steps = (DURATION / h).round() as usize;
     let started = cpu();
     for k in 0..steps {
         let t = k as f64 * h;
         cs.set_real(&[hook], &[HOOK.kinematics(t + h).0]).unwrap();
         cs.do_step(t, h, true).unwrap();
-        cs.get_real(&[load], &mut value).unwrap();
+        cs.get_real(&reals, &mut real_values).unwrap();
+        if reads == Reads::Everything {
+            cs.get_boolean(&booleans, &mut boolean_values).unwrap();
+            cs.get_string(&strings, &mut string_values).unwrap();
+        }
     }
     let spent = cpu() - started;
-    assert!(value[0].is_finite());
+    assert!(real_values.iter().all(|x| x.is_finite()));
     cs.terminate().unwrap();
     spent
 }
 
-/// CPU time [s] of the same steps through the library.
-fn through_library(duration: f64, h: f64) -> f64 {
+/// CPU time [s] of the physics alone: the library advancing the same time steps in calls
+/// of 1 s.
+fn physics_alone() -> f64 {
     let mut sim = ModelConfig::default().build(Path::new("."), 0.0).unwrap();
-    let steps = (duration / h).round() as usize;
+    let h = 1.0;
     let started = cpu();
-    for k in 0..steps {
+    for k in 0..(DURATION / h).round() as usize {
         let t = k as f64 * h;
         sim.advance(h, &StepInput::ramp_to(HOOK.kinematics(t + h).0, 0.0))
             .unwrap();
-        assert!(sim.outputs().hook_load.is_finite());
     }
-    cpu() - started
+    let spent = cpu() - started;
+    assert!(sim.outputs().hook_load.is_finite());
+    spent
+}
+
+/// Smallest of [`REPEATS`] runs of `run` [s].
+fn fastest(mut run: impl FnMut() -> f64) -> f64 {
+    (0..REPEATS).map(|_| run()).fold(f64::INFINITY, f64::min)
 }
 
 fn main() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let import: Fmi2Import =
-        import::from_path(root.join("target/fmu/DynamicTorqueDrag.fmu")).expect("built FMU");
-    let duration = 20.0;
+    let built = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/DynamicTorqueDrag.fmu");
+    let fmu = std::env::args_os().nth(1).map_or(built, Into::into);
+    let import: Fmi2Import = import::from_path(&fmu).expect("built FMU");
+    println!("{}", fmu.display());
+    println!(
+        "paper trip out, {DURATION} s simulated, dt 2e-4 s, ds 9 m; CPU time of the thread, fastest of {REPEATS}"
+    );
+    let physics = fastest(physics_alone);
+    println!(
+        "  {:<44} {physics:>7.3} s CPU {:>6.0}x real time",
+        "physics alone (library, 1 s calls)",
+        DURATION / physics
+    );
     for h in [0.01, 0.001] {
-        let fmu = through_fmu(&import, duration, h);
-        let lib = through_library(duration, h);
-        let steps = duration / h;
-        println!(
-            "{:>4} ms steps, {duration} s: FMU {fmu:.3} s CPU ({:.0}x real time), library {lib:.3} s ({:.0}x); beyond the physics {:.2} us per fmi2DoStep",
-            h * 1e3,
-            duration / fmu,
-            duration / lib,
-            (fmu - lib) / steps * 1e6
-        );
+        for (reads, what) in [
+            (Reads::HookLoad, "hook_load read"),
+            (Reads::Everything, "every output read"),
+        ] {
+            let fmu = fastest(|| through_fmu(&import, h, reads));
+            let steps = DURATION / h;
+            println!(
+                "  {:<44} {fmu:>7.3} s CPU {:>6.0}x real time; beyond the physics {:>6.2} us per fmi2DoStep",
+                format!("FMU, {} ms steps, {what}", h * 1e3),
+                DURATION / fmu,
+                (fmu - physics) / steps * 1e6
+            );
+        }
     }
 }

@@ -13,6 +13,8 @@
 //! without the torsional field at all: the first-stage results are reproduced bit for bit
 //! and cost nothing more.
 
+use std::sync::OnceLock;
+
 use serde::{Deserialize, Serialize};
 
 use crate::bit::{BitConfig, BitModel};
@@ -244,7 +246,10 @@ pub struct Simulation {
     torques: Vec<f64>,
     hook_effective: f64,
     surface_torque: f64,
+    /// Outputs at the current time, the string-limit ones not yet computed (NaN, 0).
     outputs: Outputs,
+    /// All outputs: `outputs` completed by the string-limit pass when first read.
+    complete: OnceLock<Outputs>,
     /// Which axial Karnopp sweep runs.
     kernel: Kernel,
     /// Work arrays of the fast kernel.
@@ -341,6 +346,7 @@ impl Simulation {
             node_torsional_drag,
             hook_effective: 0.0,
             outputs: Outputs::default(),
+            complete: OnceLock::new(),
             kernel: Kernel::default(),
             scratch: Scratch::new(&mesh),
             mesh,
@@ -348,7 +354,7 @@ impl Simulation {
         };
         for i in 0..=n {
             sim.state.friction_force[i] = direction * sliding_friction(&sim, i, 0.0);
-            if !in_contact(node_contact(&sim, i, 0.0), sim.mesh.node_mass[i]) {
+            if !touches_wall(&sim, i, 0.0) {
                 sim.state.node_friction[i] = NodeFriction::Free;
             }
         }
@@ -424,8 +430,22 @@ impl Simulation {
         &self.torques
     }
 
-    /// Scalar outputs at the current time.
+    /// Scalar outputs at the current time. The string-limit ones (buckling margin, helical
+    /// buckling, utilisation: a [`node_limits`] pass over every node, which costs more than a
+    /// few time steps) are computed on the first call after the state changed and kept.
     pub fn outputs(&self) -> &Outputs {
+        self.complete.get_or_init(|| {
+            let mut outputs = self.outputs;
+            self.add_limit_outputs(&mut outputs);
+            outputs
+        })
+    }
+
+    /// [`Self::outputs`] without the string-limit pass, for a caller that reads those
+    /// outputs only when asked for them (the FMU): `buckling_margin_min`,
+    /// `buckling_margin_md`, `max_utilisation` and `max_utilisation_md` are NaN and
+    /// `helically_buckled` is 0 here; every other field is the same.
+    pub fn outputs_without_limits(&self) -> &Outputs {
         &self.outputs
     }
 
@@ -576,7 +596,11 @@ impl Simulation {
         }
         self.state.time += h;
         self.refresh();
-        let non_finite = |x: &Vec<f64>| x.iter().position(|u| !u.is_finite());
+        // A branch-free scan first (it vectorises), the position only when one is found.
+        let non_finite = |x: &Vec<f64>| {
+            let any = x.iter().fold(false, |any, u| any | !u.is_finite());
+            any.then(|| x.iter().position(|u| !u.is_finite())).flatten()
+        };
         if let Some(node) =
             non_finite(&self.state.displacement).or_else(|| non_finite(&self.state.angle))
         {
@@ -821,7 +845,7 @@ impl Simulation {
                 let moving = hook.velocity.abs() > 0.0;
                 for i in 0..=n {
                     let axial = node_sliding_friction(self, i, v, |seg| slide(seg).0);
-                    let state = if !in_contact(node_contact(self, i, v), self.mesh.node_mass[i]) {
+                    let state = if !touches_wall(self, i, v) {
                         NodeFriction::Free
                     } else if rotating && top.speed != 0.0 {
                         NodeFriction::Turning
@@ -853,7 +877,7 @@ impl Simulation {
                 // per communication step.
                 for i in 1..=n {
                     let v_i = self.state.velocity[i];
-                    if !in_contact(node_contact(self, i, v_i), self.mesh.node_mass[i]) {
+                    if !touches_wall(self, i, v_i) {
                         self.state.node_friction[i] = NodeFriction::Free;
                     }
                 }
@@ -889,18 +913,6 @@ impl Simulation {
             }
         };
         self.hook_effective = hook_effective;
-        let mut worst = (f64::INFINITY, 0.0, false, f64::NEG_INFINITY, 0.0);
-        for i in 0..=n {
-            let l = self.node_limits(i);
-            let md = self.mesh.node_md[i];
-            if l.margin < worst.0 {
-                (worst.0, worst.1) = (l.margin, md);
-            }
-            worst.2 |= l.buckling == Buckling::Helical;
-            if l.utilisation > worst.3 {
-                (worst.3, worst.4) = (l.utilisation, md);
-            }
-        }
         let s = &self.state;
         let (sticking, touching) =
             s.node_friction[1..]
@@ -968,12 +980,36 @@ impl Simulation {
             },
             bit_torque: s.torque_on_bit,
             on_bottom: (s.wob > 0.0).into(),
-            buckling_margin_min: worst.0,
-            buckling_margin_md: worst.1,
-            helically_buckled: worst.2.into(),
-            max_utilisation: worst.3,
-            max_utilisation_md: worst.4,
+            buckling_margin_min: f64::NAN,
+            buckling_margin_md: f64::NAN,
+            helically_buckled: 0,
+            max_utilisation: f64::NAN,
+            max_utilisation_md: f64::NAN,
         };
+        self.complete = OnceLock::new();
+    }
+
+    /// Fills the string-limit fields of `outputs` from a [`node_limits`] pass over every
+    /// node: the smallest buckling margin, any helical buckling, the largest utilisation.
+    fn add_limit_outputs(&self, outputs: &mut Outputs) {
+        let n = self.mesh.segments();
+        let mut worst = (f64::INFINITY, 0.0, false, f64::NEG_INFINITY, 0.0);
+        for i in 0..=n {
+            let l = self.node_limits(i);
+            let md = self.mesh.node_md[i];
+            if l.margin < worst.0 {
+                (worst.0, worst.1) = (l.margin, md);
+            }
+            worst.2 |= l.buckling == Buckling::Helical;
+            if l.utilisation > worst.3 {
+                (worst.3, worst.4) = (l.utilisation, md);
+            }
+        }
+        outputs.buckling_margin_min = worst.0;
+        outputs.buckling_margin_md = worst.1;
+        outputs.helically_buckled = worst.2.into();
+        outputs.max_utilisation = worst.3;
+        outputs.max_utilisation_md = worst.4;
     }
 
     /// Effective force at node `i` [N]: the boundary forces at the ends; inside, the
@@ -1084,13 +1120,16 @@ fn surface_slide(direction: f64, sliding: f64, v: f64, slip: f64) -> (f64, f64) 
     }
 }
 
-/// Contact force N of node `i` (its adjacent half segments) at velocity `v` [N].
-fn node_contact(sim: &Simulation, i: usize, v: f64) -> f64 {
+/// Whether node `i` at velocity `v` touches the wall: [`in_contact`] of its contact force
+/// N, the sum of its adjacent half segments' [N]. The half segment above decides alone
+/// when it already exceeds the threshold (a sum of non-negative shares is no smaller than
+/// either of them, also rounded), so most nodes take one square root, not two.
+fn touches_wall(sim: &Simulation, i: usize, v: f64) -> bool {
     let m = &sim.mesh;
     let half = |seg: usize| m.segment_contact(seg, sim.forces[seg], v) * 0.5 * m.seg_length[seg];
+    let mass = m.node_mass[i];
     let above = if i > 0 { half(i - 1) } else { 0.0 };
-    let below = if i < m.segments() { half(i) } else { 0.0 };
-    above + below
+    in_contact(above, mass) || (i < m.segments() && in_contact(above + half(i), mass))
 }
 
 /// Node displacements from segment forces (Eq. 5 integrated from the hook down).

@@ -70,6 +70,14 @@ pub trait Model: Sized + 'static {
         Err("not supported (maxOutputDerivativeOrder=0)".into())
     }
 
+    /// Before a getter reads the variable `name`: brings its value up to date where the
+    /// model computes it only on demand (the Reference FMUs' `calculateValues`, per
+    /// variable), so that no communication step pays for outputs nobody reads. The
+    /// default: every value is always current.
+    fn calculate_value(&mut self, name: &str) {
+        let _ = name;
+    }
+
     /// fmi2DoStep: advances the model by `h` seconds with the inputs set.
     fn do_step(&mut self, h: f64) -> Result<(), StepError>;
 

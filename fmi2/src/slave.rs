@@ -246,6 +246,7 @@ impl<M: Model> Slave<M> {
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let var = variables::find(table, *vr)
                 .ok_or_else(|| (Status::Error, format!("unknown value reference {vr}")))?;
+            self.model.calculate_value(var.name);
             *slot = (var.get)(self.model.values());
         }
         Ok(status)

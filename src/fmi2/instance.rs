@@ -8,7 +8,8 @@ use serde::{Deserialize, Serialize};
 
 use super::model_description::DESCRIPTION;
 use super::variables::{
-    HOOK_VELOCITY_VR, PUMP_RATE_VR, TOP_DRIVE_SPEED_VR, TORQUE_ON_BIT_VR, Values,
+    FRICTION_STATES, HOOK_VELOCITY_VR, LIMIT_OUTPUTS, PUMP_RATE_VR, TOP_DRIVE_SPEED_VR,
+    TORQUE_ON_BIT_VR, Values,
 };
 use crate::error::Error;
 use crate::solver::{Simulation, State, StepInput};
@@ -36,6 +37,10 @@ pub struct Instance {
     wob_rate: f64,
     speed_rate: Option<f64>,
     torque_on_bit_rate: f64,
+    /// Whether `values` holds the string-limit outputs of the current state.
+    limits_current: bool,
+    /// Whether `values` holds the friction states of the current state.
+    states_current: bool,
 }
 
 impl Instance {
@@ -46,16 +51,15 @@ impl Instance {
         Ok(())
     }
 
-    /// Copies the simulation's outputs into the values importers read.
+    /// Copies the simulation's outputs into the values importers read, except those that
+    /// cost a pass over the string: the string-limit outputs and the friction states
+    /// follow when a getter asks for them ([`fmi2::Model::calculate_value`]).
     fn publish(&mut self) {
         let sim = self.sim.as_ref().expect("published after a build");
-        self.values.outputs = *sim.outputs();
-        self.values.friction_states = sim
-            .state()
-            .node_friction
-            .iter()
-            .map(|f| f.letter())
-            .collect();
+        self.values.outputs = *sim.outputs_without_limits();
+        self.values.friction_states.clear();
+        self.limits_current = false;
+        self.states_current = false;
     }
 
     /// Input derivatives hold for one step only.
@@ -88,6 +92,8 @@ impl fmi2::Model for Instance {
             wob_rate: 0.0,
             speed_rate: None,
             torque_on_bit_rate: 0.0,
+            limits_current: false,
+            states_current: false,
         }
     }
 
@@ -164,6 +170,22 @@ impl fmi2::Model for Instance {
         Ok(())
     }
 
+    /// The string-limit outputs and the friction states of the published state, the first
+    /// time one of them is read after a step.
+    fn calculate_value(&mut self, name: &str) {
+        let Some(sim) = self.sim.as_ref() else {
+            return;
+        };
+        if !self.limits_current && LIMIT_OUTPUTS.contains(&name) {
+            self.values.outputs = *sim.outputs();
+            self.limits_current = true;
+        } else if !self.states_current && name == FRICTION_STATES {
+            let states = sim.state().node_friction.iter().map(|f| f.letter());
+            self.values.friction_states.extend(states);
+            self.states_current = true;
+        }
+    }
+
     fn do_step(&mut self, h: f64) -> Result<(), StepError> {
         let v = &self.values;
         let hook = v.hook_displacement - self.hook_offset;
@@ -191,6 +213,9 @@ impl fmi2::Model for Instance {
         let stepped = sim
             .set_pump_rate(self.values.config.fluid.pump_rate)
             .and_then(|()| sim.advance(h, &input));
+        // Also after an error (a refused step has changed nothing, a failed one has reached
+        // a non-finite state): the values read later on demand belong to the same state.
+        self.publish();
         if let Err(e) = stepped {
             return Err(if matches!(e, Error::NonFinite { .. }) {
                 StepError::Failed(e.to_string())
@@ -198,7 +223,6 @@ impl fmi2::Model for Instance {
                 StepError::Refused(e.to_string())
             });
         }
-        self.publish();
         self.clear_input_derivatives();
         Ok(())
     }

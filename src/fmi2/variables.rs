@@ -43,6 +43,19 @@ pub struct Values {
     pub friction_states: String,
 }
 
+/// The outputs of the string-limit pass ([`crate::solver::Simulation::outputs`]): the
+/// FMU computes them only when a getter asks for one of them.
+pub const LIMIT_OUTPUTS: [&str; 5] = [
+    "buckling_margin_min",
+    "buckling_margin_md",
+    "max_utilisation",
+    "max_utilisation_md",
+    "helically_buckled",
+];
+
+/// The output listing every node's friction state: built only when read.
+pub const FRICTION_STATES: &str = "friction_states";
+
 /// A variable of DynamicTorqueDrag.
 pub type Variable<T> = fmi2::Variable<T, Values>;
 
@@ -985,7 +998,7 @@ pub static STRINGS: &[Variable<String>] = &[
         }),
     },
     Variable {
-        name: "friction_states",
+        name: FRICTION_STATES,
         vr: 410,
         causality: Causality::Output,
         unit: "",
