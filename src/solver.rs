@@ -250,7 +250,7 @@ pub struct Simulation {
     outputs: Outputs,
     /// All outputs: `outputs` completed by the string-limit pass when first read.
     complete: OnceLock<Outputs>,
-    /// Which axial Karnopp sweep runs.
+    /// Which Karnopp sweeps run (reference or fast).
     kernel: Kernel,
     /// Work arrays of the fast kernel.
     scratch: Scratch,
@@ -372,8 +372,8 @@ impl Simulation {
         self.dt_max
     }
 
-    /// Selects the implementation of the axial Karnopp sweep (the fast one by default;
-    /// both give the same results).
+    /// Selects the implementation of the Karnopp sweeps, axial and turning (the fast one by
+    /// default; all give the same results).
     pub fn set_kernel(&mut self, kernel: Kernel) {
         self.kernel = kernel;
     }
@@ -553,7 +553,9 @@ impl Simulation {
                             speed_at(tau)
                         };
                         let turn = Turn { top, torque_on_bit };
-                        if karnopp {
+                        if karnopp && self.kernel != Kernel::Reference {
+                            self.fast_sweep(dt, hook, bit_force, Some(turn));
+                        } else if karnopp {
                             self.sweep::<true, true>(dt, hook, bit_force, turn);
                         } else {
                             self.sweep::<false, true>(dt, hook, bit_force, turn);
@@ -562,7 +564,7 @@ impl Simulation {
                         if self.kernel == Kernel::Reference {
                             self.sweep::<true, false>(dt, hook, bit_force, Turn::default());
                         } else {
-                            self.fast_sweep(dt, hook, bit_force);
+                            self.fast_sweep(dt, hook, bit_force, None);
                         }
                     } else {
                         self.sweep::<false, false>(dt, hook, bit_force, Turn::default());
@@ -625,9 +627,9 @@ impl Simulation {
         (wob, self.bit.torque(wob, bit_speed), bit_speed)
     }
 
-    /// [`kernel::axial_karnopp_step`] on this simulation's state: the same step as
-    /// `sweep::<true, false>`.
-    fn fast_sweep(&mut self, dt: f64, hook: f64, bit_force: f64) {
+    /// [`kernel::karnopp_step`] on this simulation's state: the same step as
+    /// `sweep::<true, false>`, or turning (`turn`) as `sweep::<true, true>` with the top node.
+    fn fast_sweep(&mut self, dt: f64, hook: f64, bit_force: f64, turn: Option<Turn>) {
         let s = &mut self.state;
         let nodes = kernel::Nodes {
             displacement: &mut s.displacement,
@@ -636,17 +638,31 @@ impl Simulation {
             node_friction: &mut s.node_friction,
             forces: &mut self.forces,
         };
-        let band = self.friction.karnopp_velocity;
-        kernel::axial_karnopp_step(
+        let torsion = turn.map(|turn| kernel::Torsion {
+            angle: &mut s.angle,
+            rotary_speed: &mut s.rotary_speed,
+            friction_moment: &mut s.friction_moment,
+            torques: &mut self.torques,
+            damping: &self.node_torsional_drag,
+            torque_on_bit: turn.torque_on_bit,
+        });
+        let step = kernel::Step {
+            dt,
+            hook,
+            bit_force,
+            band: self.friction.karnopp_velocity,
+        };
+        kernel::karnopp_step(
             self.kernel,
             &self.mesh,
             &mut self.scratch,
             nodes,
-            dt,
-            hook,
-            bit_force,
-            band,
+            torsion,
+            step,
         );
+        if let Some(turn) = turn {
+            self.turn_top(self.scratch.top_sliding(), turn.top, dt);
+        }
     }
 
     /// One explicit time step of the elastic string (Eq. 15 at every node, Eq. 18 at the
@@ -686,26 +702,9 @@ impl Simulation {
         if ROTATION {
             t_up = m.seg_torsional_stiffness[0] * (theta[0] - theta[1]);
             self.torques[0] = t_up;
-            let rc = m.node_contact_radius[0];
-            let moment = rc * surface_slide(direction, n_up.1, v[0], rc * omega[0]).1;
-            s.friction_moment[0] = moment;
-            omega[0] = match self.rotation.top_drive_model {
-                TopDriveModel::Kinematic => turn.top,
-                TopDriveModel::SpeedControlled => {
-                    let load = moment - t_up - drag[0] * omega[0];
-                    s.top_drive = top_drive_step(
-                        &self.rotation,
-                        &s.top_drive,
-                        turn.top,
-                        m.node_inertia[0],
-                        load,
-                        dt,
-                    );
-                    s.top_drive.speed
-                }
-            };
-            theta[0] += omega[0] * dt;
         }
+        // The top node turns after the others: it needs nothing of theirs.
+        let top_sliding = n_up.1;
         for i in 1..=n {
             let (f_down, n_down) = if i < n {
                 let f = m.segment_force(i, u[i], u[i + 1]);
@@ -781,6 +780,39 @@ impl Simulation {
             f_up = f_down;
             n_up = n_down;
         }
+        if ROTATION {
+            self.turn_top(top_sliding, turn.top, dt);
+        }
+    }
+
+    /// The top node of the torsional field over one step Δt = `dt`: the friction moment
+    /// of its half segment (μ_d N = `sliding`) against its slip, then its speed from the
+    /// top drive (`top`: kinematic speed or the speed loop's set point) and its angle.
+    /// Needs the top segment's torque in `self.torques[0]` and the hook node's new velocity.
+    fn turn_top(&mut self, sliding: f64, top: f64, dt: f64) {
+        let m = &self.mesh;
+        let s = &mut self.state;
+        let omega = s.rotary_speed[0];
+        let rc = m.node_contact_radius[0];
+        let slip = rc * omega;
+        let moment = rc * surface_slide(s.hook.friction_direction, sliding, s.velocity[0], slip).1;
+        s.friction_moment[0] = moment;
+        s.rotary_speed[0] = match self.rotation.top_drive_model {
+            TopDriveModel::Kinematic => top,
+            TopDriveModel::SpeedControlled => {
+                let load = moment - self.torques[0] - self.node_torsional_drag[0] * omega;
+                s.top_drive = top_drive_step(
+                    &self.rotation,
+                    &s.top_drive,
+                    top,
+                    m.node_inertia[0],
+                    load,
+                    dt,
+                );
+                s.top_drive.speed
+            }
+        };
+        s.angle[0] += s.rotary_speed[0] * dt;
     }
 
     /// Recomputes segment forces and torques (rigid models: the whole state) and the

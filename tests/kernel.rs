@@ -1,15 +1,21 @@
-//! The fast axial Karnopp kernel against the scalar reference sweep (issue 10): on the
-//! paper's cases (trip out and in, drilling, with and without mud flow) and on a rotating
-//! case the two give the same results.
+//! The fast Karnopp kernels against the scalar reference sweeps (issue 10): on the
+//! paper's cases (trip out and in, drilling, with and without mud flow), on turning cases
+//! (trip out, rotary drilling, torsional stick-slip under a speed-controlled top drive,
+//! drilling on bottom) the fast and the reference sweeps give the same results, with
+//! every instruction set this processor runs.
+#![allow(clippy::field_reassign_with_default)]
 
 use std::path::Path;
 
-use dynamic_torque_drag::friction::NodeFriction;
-use dynamic_torque_drag::friction::karnopp_friction;
-use dynamic_torque_drag::kernel::{Kernel, karnopp_update};
+use dynamic_torque_drag::bit::{BitConfig, BitModel};
+use dynamic_torque_drag::friction::{NodeFriction, combined_karnopp, karnopp_friction};
+use dynamic_torque_drag::kernel::{Kernel, combined_update, karnopp_update};
 use dynamic_torque_drag::scenario::ScenarioFile;
+use dynamic_torque_drag::{ModelConfig, Simulation, StepInput};
 
-/// The paper's cases (SPEC §4) and a rotating one.
+/// The paper's cases (SPEC §4) and turning ones (the rotating trip starts at rest, so it
+/// runs both passes of the turning kernel: the whole law while the nodes stick, the
+/// sliding pass once they turn; the stick-slip case switches between them).
 const CASES: &[&str] = &[
     "trip_out_trapezoidal",
     "trip_in_parabolic",
@@ -19,6 +25,8 @@ const CASES: &[&str] = &[
     "drilling_wob100_50sin_2hz",
     "drilling_wob50",
     "rotation/trip_out_rotating",
+    "rotation/drilling_wob100_60rpm",
+    "rotation/aarsnes_shor_well_b",
 ];
 
 // Compared with: the scalar reference sweep, node by node, which the fast kernel must
@@ -28,7 +36,9 @@ const CASES: &[&str] = &[
 fn fast_kernel_gives_the_reference_results_on_the_paper_cases() {
     for name in CASES {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/{name}.toml"));
-        let file = ScenarioFile::load(&path).expect("scenario loads");
+        let mut file = ScenarioFile::load(&path).expect("scenario loads");
+        // 30 s hold the start from rest and (stick-slip) several sticking phases.
+        file.scenario.duration = file.scenario.duration.min(30.0);
         let (reference, ref_sim) = file.run_with(Kernel::Reference, |_| {}).unwrap();
         // Every instruction set this processor runs (the baseline at least).
         for kernel in Kernel::available().into_iter().skip(1) {
@@ -73,5 +83,105 @@ fn branch_free_update_equals_the_karnopp_law() {
         for r in [0.0, -0.0, 250.0, -250.0, 251.0, -251.0, 1e4] {
             check(v, r, 1e-6, 1000.0);
         }
+    }
+}
+
+// Compared with: the branching two-dimensional law of SPEC §6 (friction.rs), over random
+// slips and loads (axial, tangential, both), inside and outside the band and across the
+// breakaway limit, and the edge cases (w = 0, one component 0, |R| = μ_s N exactly).
+#[test]
+fn branch_free_combined_update_equals_the_combined_law() {
+    let mut rng = fastrand::Rng::with_seed(6);
+    let band = 1e-4;
+    let check = |w: (f64, f64), r: (f64, f64), mobility: (f64, f64), n: f64| {
+        let law = combined_karnopp(w, r, mobility, 0.25 * n, 0.2 * n, band);
+        let (_, axial, tangential, state) =
+            combined_update(w, r, mobility, 0.25 * n, 0.2 * n, band);
+        assert_eq!(law.axial.to_bits(), axial.to_bits(), "w {w:?} r {r:?}");
+        assert_eq!(
+            law.tangential.to_bits(),
+            tangential.to_bits(),
+            "w {w:?} r {r:?}"
+        );
+        assert_eq!(law.state, state, "w {w:?} r {r:?}");
+    };
+    let mut signed = |scale: f64| (rng.f64() * 2.0 - 1.0) * 10f64.powf(rng.f64() * scale - scale);
+    for k in 0..300_000 {
+        let mut v = signed(5.0);
+        let mut slip = signed(5.0);
+        let mut r = (signed(5.0) * 1e5, signed(5.0) * 1e5);
+        // A third with one component exactly zero, as at a node that does not turn.
+        match k % 6 {
+            0 => slip = 0.0,
+            1 => r.1 = 0.0,
+            2 => v = 0.0,
+            3 => (slip, r.1) = (0.0, 0.0),
+            _ => {}
+        }
+        let n = signed(4.0).abs() * 1e4;
+        let mobility = (signed(5.0).abs() * 1e-5, signed(5.0).abs() * 1e-5);
+        check((v, slip), r, mobility, n);
+    }
+    for w in [
+        (0.0, 0.0),
+        (-0.0, 0.0),
+        (band, 0.0),
+        (0.0, -band),
+        (0.6 * band, 0.8 * band),
+    ] {
+        for r in [
+            (0.0, 0.0),
+            (150.0, 200.0),
+            (-150.0, -200.0),
+            (250.0, 0.0),
+            (0.0, -251.0),
+        ] {
+            check(w, r, (1e-6, 1e-6), 1000.0);
+        }
+    }
+}
+
+// Compared with: the reference sweep, on the bit drilling on bottom while the string turns
+// (SPEC §8: the contact law sets the WOB and the bit torque each step, the motor turns the
+// bit), with mud, torsional damping and a speed-controlled top drive.
+#[test]
+fn fast_kernel_gives_the_reference_results_drilling_on_bottom_turning() {
+    let mut c = ModelConfig::default();
+    c.bit = BitConfig {
+        bit_model: BitModel::OnBottom,
+        bottom_offset: 0.05,
+        ..BitConfig::default()
+    };
+    c.rotation.torsional_damping = 0.1;
+    c.rotation.top_drive_model = dynamic_torque_drag::rotation::TopDriveModel::SpeedControlled;
+    let run = |kernel: Kernel| {
+        let mut sim: Simulation = c.build(Path::new("."), 0.0).expect("valid model");
+        sim.set_kernel(kernel);
+        let (h, rop) = (0.01, 0.1);
+        let mut series = Vec::new();
+        for k in 0..1500 {
+            let t = k as f64 * h;
+            let input = StepInput {
+                hook_displacement: rop * t,
+                hook_velocity: Some(rop),
+                top_drive_speed: std::f64::consts::TAU * (t / 5.0).min(1.0),
+                ..Default::default()
+            };
+            sim.advance(h, &input).expect("step");
+            series.push(*sim.outputs());
+        }
+        (series, sim)
+    };
+    let (reference, ref_sim) = run(Kernel::Reference);
+    let last = reference.last().unwrap();
+    assert_eq!(last.on_bottom, 1, "the bit drills");
+    assert!(last.bit_rotary_speed > 0.0 && last.rop > 0.0);
+    for kernel in Kernel::available().into_iter().skip(1) {
+        let (fast, fast_sim) = run(kernel);
+        for (r, f) in reference.iter().zip(&fast) {
+            assert_eq!(r, f, "{kernel:?} at t = {} s", r.time);
+        }
+        assert_eq!(ref_sim.state(), fast_sim.state(), "{kernel:?}");
+        assert_eq!(ref_sim.segment_torques(), fast_sim.segment_torques());
     }
 }
