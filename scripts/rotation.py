@@ -34,9 +34,26 @@ def mean(xs):
     return sum(xs) / len(xs)
 
 
+def mean_and_range(name, xs):
+    """`name`_mean and `name`_range of the samples `xs`."""
+    return {f"{name}_mean": mean(xs), f"{name}_range": max(xs) - min(xs)}
+
+
 def plot_kilo(ax, series, key, **style):
     """`key` [k-units] of `series` versus time."""
     ax.plot(series["time"], [x / 1e3 for x in series[key]], **style)
+
+
+def hook_loads_and_torque(ax, s, cases, title):
+    """The hook loads of `cases` ((name, label), ...) on ax[0] under `title`, the surface
+    torque of the last case on ax[1]."""
+    for name, label in cases:
+        plot_kilo(ax[0], s[name], "hook_load", label=label)
+    ax[0].set_ylabel("hook load [kN]")
+    ax[0].legend()
+    ax[0].set_title(title)
+    plot_kilo(ax[1], s[cases[-1][0]], "surface_torque", color="C1")
+    ax[1].set_ylabel("surface torque [kN·m]")
 
 
 def slips(series):
@@ -69,14 +86,13 @@ def main():
 
     # Drilling: sliding versus rotating.
     fig, ax = plt.subplots(3, 1, figsize=(10, 10), sharex=True)
-    for name, label in [("drilling_sliding", "sliding (not turning)"), ("drilling_60rpm", "rotating at 60 rpm")]:
-        plot_kilo(ax[0], s[name], "hook_load", label=label)
-    ax[0].set_ylabel("hook load [kN]")
-    ax[0].legend()
-    ax[0].set_title("Paper's drilling case, WOB 100 kN, ROP 36 m/h: sliding and rotating at 60 rpm")
+    hook_loads_and_torque(
+        ax,
+        s,
+        [("drilling_sliding", "sliding (not turning)"), ("drilling_60rpm", "rotating at 60 rpm")],
+        "Paper's drilling case, WOB 100 kN, ROP 36 m/h: sliding and rotating at 60 rpm",
+    )
     r = s["drilling_60rpm"]
-    plot_kilo(ax[1], r, "surface_torque", color="C1")
-    ax[1].set_ylabel("surface torque [kN·m]")
     ax[2].plot(r["time"], [x * RPM for x in r["top_drive_speed"]], label="top drive")
     ax[2].plot(r["time"], [x * RPM for x in r["bit_rotary_speed"]], label="bit")
     ax[2].set_ylabel("rotary speed [rpm]")
@@ -84,22 +100,18 @@ def main():
     ax[2].legend()
     save(fig, "rotation_drilling_wob100_60rpm.png")
     for name in ["drilling_sliding", "drilling_60rpm"]:
-        last = window(s[name], "hook_load", 40.0)
-        numbers[name] = {"hook_load_40_60_mean": mean(last), "hook_load_40_60_range": max(last) - min(last)}
-    torque = window(s["drilling_60rpm"], "surface_torque", 40.0)
-    numbers["drilling_60rpm"].update(surface_torque_40_60_mean=mean(torque), surface_torque_40_60_range=max(torque) - min(torque))
+        numbers[name] = mean_and_range("hook_load_40_60", window(s[name], "hook_load", 40.0))
+    numbers["drilling_60rpm"].update(mean_and_range("surface_torque_40_60", window(r, "surface_torque", 40.0)))
     numbers["drilling_60rpm"]["static_rotating_torque"] = static_torque(cases["drilling_60rpm"])
 
     # Trip out: not turning versus turning.
     fig, ax = plt.subplots(2, 1, figsize=(10, 7.5), sharex=True)
-    for name, label in [("trip_out", "not turning"), ("trip_out_60rpm", "turning at 60 rpm")]:
-        plot_kilo(ax[0], s[name], "hook_load", label=label)
-    ax[0].set_ylabel("hook load [kN]")
-    ax[0].legend()
-    ax[0].set_title("Paper's trapezoidal trip out (10 m in 20 s), no fluid: with and without rotation")
-    r = s["trip_out_60rpm"]
-    plot_kilo(ax[1], r, "surface_torque", color="C1")
-    ax[1].set_ylabel("surface torque [kN·m]")
+    hook_loads_and_torque(
+        ax,
+        s,
+        [("trip_out", "not turning"), ("trip_out_60rpm", "turning at 60 rpm")],
+        "Paper's trapezoidal trip out (10 m in 20 s), no fluid: with and without rotation",
+    )
     ax[1].set_xlabel("time [s]")
     save(fig, "rotation_trip_out_60rpm.png")
     for name in ["trip_out", "trip_out_60rpm"]:

@@ -27,6 +27,32 @@ fn dtd_out(command: &str, scenario: &Path, out: &Path) -> (bool, String) {
     (result.status.success(), stderr)
 }
 
+/// The shipped scenario `scenarios/<name>`.
+fn shipped(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenarios")
+        .join(name)
+}
+
+/// The `.toml` files in `dir`.
+fn toml_files(dir: &Path) -> Vec<PathBuf> {
+    let entries = std::fs::read_dir(dir).unwrap();
+    let paths = entries.map(|entry| entry.unwrap().path());
+    paths
+        .filter(|path| path.extension().is_some_and(|e| e == "toml"))
+        .collect()
+}
+
+/// Runs `dtd run` on `scenario` into a scratch folder `name` and checks it succeeds: the
+/// folder, its timeseries.csv and the command's stderr.
+fn run_ok(name: &str, scenario: &Path) -> (PathBuf, String, String) {
+    let out = temp_dir(name);
+    let (ok, stderr) = dtd_out("run", scenario, &out);
+    assert!(ok, "{stderr}");
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    (out, csv, stderr)
+}
+
 /// Checks that `path` holds a PNG image.
 fn assert_png(path: &Path) {
     let bytes = std::fs::read(path).unwrap();
@@ -35,14 +61,7 @@ fn assert_png(path: &Path) {
 
 #[test]
 fn run_writes_timeseries_profile_and_plots() {
-    let out = temp_dir("run");
-    let scenario = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenarios/trip_out_parabolic.toml"
-    );
-    let (ok, stderr) = dtd_out("run", Path::new(scenario), &out);
-    assert!(ok, "{stderr}");
-    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let (out, csv, stderr) = run_ok("run", &shipped("trip_out_parabolic.toml"));
     let header = csv.lines().next().unwrap();
     assert!(header.starts_with(
         "time,hook_displacement,wob,hook_load,bit_displacement,bit_velocity,stick_fraction"
@@ -133,16 +152,8 @@ fn bad_survey_row_names_survey_line_and_column() {
 
 #[test]
 fn every_shipped_scenario_loads() {
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios");
-    let mut files = Vec::new();
-    for dir in [root.to_string(), format!("{root}/calibrated")] {
-        for entry in std::fs::read_dir(dir).unwrap() {
-            let path = entry.unwrap().path();
-            if path.extension().is_some_and(|e| e == "toml") {
-                files.push(path);
-            }
-        }
-    }
+    let mut files = toml_files(&shipped(""));
+    files.extend(toml_files(&shipped("calibrated")));
     assert!(
         files.len() >= 13 + 15,
         "paper and calibrated scenarios: {}",
@@ -349,11 +360,7 @@ fn devices_and_oversized_files_are_not_read() {
 fn rig_writes_timeseries_and_plot() {
     // A short pick-up off the slips: the coupled run writes its CSV and PNG.
     let out = temp_dir("rig");
-    let shipped = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenarios/rig/pick_up_off_slips.toml"
-    );
-    let text = std::fs::read_to_string(shipped)
+    let text = std::fs::read_to_string(shipped("rig/pick_up_off_slips.toml"))
         .unwrap()
         .replace("duration = 15.0", "duration = 2.0");
     let scenario = out.join("short.toml");
@@ -389,18 +396,14 @@ fn bad_rig_scenario_names_file_line_and_field() {
 
 #[test]
 fn every_shipped_rig_scenario_loads() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/rig");
-    let mut count = 0;
-    for entry in std::fs::read_dir(dir).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "toml") {
-            dynamic_torque_drag::rig::RigFile::load(&path)
-                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-            count += 1;
-        }
+    let files = toml_files(&shipped("rig"));
+    for path in &files {
+        dynamic_torque_drag::rig::RigFile::load(path)
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     }
     assert_eq!(
-        count, 6,
+        files.len(),
+        6,
         "stand out, stand in, emergency brake, off the slips, autodriller sliding, tag bottom"
     );
 }
@@ -421,14 +424,8 @@ fn a_refused_line_is_quoted_short() {
 
 #[test]
 fn turning_scenario_writes_torque_columns_and_plot() {
-    let out = temp_dir("turning");
-    let scenario = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenarios/rotation/trip_out_rotating.toml"
-    );
-    let (ok, stderr) = dtd_out("run", Path::new(scenario), &out);
-    assert!(ok, "{stderr}");
-    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    let scenario = shipped("rotation/trip_out_rotating.toml");
+    let (out, csv, _) = run_ok("turning", &scenario);
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     let last: Vec<f64> = csv
         .lines()
@@ -449,7 +446,7 @@ fn turning_scenario_writes_torque_columns_and_plot() {
             .contains(",torque,rotary_speed,friction_moment,")
     );
     assert_png(&out.join("torque.png"));
-    let text = dtd().arg("static").arg(scenario).output().unwrap();
+    let text = dtd().arg("static").arg(&scenario).output().unwrap();
     assert!(String::from_utf8_lossy(&text.stdout).contains("rotating surface torque"));
 }
 

@@ -36,6 +36,37 @@ fn frictionless_contact_integral(c: &ModelConfig) -> f64 {
     qg * (build + horizontal)
 }
 
+/// The analytic soft-string surface torque of `c` turning steadily at `omega` off bottom in
+/// the paper's planar well (SPEC §6): μ_d r_c ∫ N ds + c ω L [N·m].
+fn analytic_torque(c: &ModelConfig, omega: f64) -> f64 {
+    let pipe = &c.string.sections[0];
+    c.friction.mu_dynamic * pipe.contact_radius() * frictionless_contact_integral(c)
+        + c.rotation.torsional_damping * omega * c.well.total_depth
+}
+
+/// `c` off bottom turned up to `omega` over 5 s, held to 40 s: the means over the last 20 s
+/// of the surface torque, the top-drive torque and the top-drive speed.
+fn steady_turning(c: &ModelConfig, omega: f64) -> [f64; 3] {
+    let mut sim = build(c, 0.0);
+    let (duration, window) = (40.0, 20.0);
+    let late = || Mean::after(duration - window);
+    let (mut torque, mut motor, mut speed) = (late(), late(), late());
+    run_turning(
+        &mut sim,
+        duration,
+        0.01,
+        |_| 0.0,
+        |t| omega * ramp(t, 5.0),
+        |s| {
+            let o = s.outputs();
+            torque.sample(o.time, o.surface_torque);
+            motor.sample(o.time, o.top_drive_torque);
+            speed.sample(o.time, o.top_drive_speed);
+        },
+    );
+    [torque.value(), motor.value(), speed.value()]
+}
+
 // Compared with: the fundamental torsional period of a fixed-free shaft, 4 L / c_t with
 // c_t = sqrt(G / ρ_s) (here sqrt(G A_s / linear mass)): the top held at constant speed
 // after a step, the free bit's speed oscillates about it.
@@ -86,9 +117,7 @@ fn paper_case_even_friction() -> ModelConfig {
 fn steady_rotation_off_bottom_gives_analytic_soft_string_torque() {
     let mut c = paper_case_even_friction();
     c.rotation.torsional_damping = 0.05;
-    let pipe = &c.string.sections[0];
-    let friction =
-        c.friction.mu_dynamic * pipe.contact_radius() * frictionless_contact_integral(&c);
+    let friction = analytic_torque(&c, 0.0);
 
     let mesh = c.mesh(Path::new(".")).unwrap();
     let static_torque = static_surface_torque(&mesh, 0.0, 0.0);
@@ -98,19 +127,8 @@ fn steady_rotation_off_bottom_gives_analytic_soft_string_torque() {
     );
 
     let omega = 2.0 * PI; // 60 rpm
-    let expected = friction + c.rotation.torsional_damping * omega * c.well.total_depth;
-    let mut sim = build(&c, 0.0);
-    let (duration, window) = (40.0, 20.0);
-    let mut torque = Mean::after(duration - window);
-    run_turning(
-        &mut sim,
-        duration,
-        0.01,
-        |_| 0.0,
-        |t| omega * ramp(t, 5.0),
-        |s| torque.sample(s.outputs().time, s.outputs().surface_torque),
-    );
-    let dynamic = torque.value();
+    let expected = analytic_torque(&c, omega);
+    let [dynamic, _, _] = steady_turning(&c, omega);
     assert!(
         (dynamic - expected).abs() / expected < 0.01,
         "dynamic {dynamic} N·m vs analytic {expected} N·m"
@@ -271,28 +289,8 @@ fn speed_controlled_top_drive_holds_set_point_and_delivers_the_soft_string_torqu
     c.rotation.torsional_damping = 0.05;
     c.rotation.top_drive_model = TopDriveModel::SpeedControlled;
     let omega = 2.0 * PI;
-    let pipe = &c.string.sections[0];
-    let expected =
-        c.friction.mu_dynamic * pipe.contact_radius() * frictionless_contact_integral(&c)
-            + c.rotation.torsional_damping * omega * c.well.total_depth;
-    let mut sim = build(&c, 0.0);
-    let (duration, window) = (40.0, 20.0);
-    let late = || Mean::after(duration - window);
-    let (mut torque, mut motor, mut speed) = (late(), late(), late());
-    run_turning(
-        &mut sim,
-        duration,
-        0.01,
-        |_| 0.0,
-        |t| omega * ramp(t, 5.0),
-        |s| {
-            let o = s.outputs();
-            torque.sample(o.time, o.surface_torque);
-            motor.sample(o.time, o.top_drive_torque);
-            speed.sample(o.time, o.top_drive_speed);
-        },
-    );
-    let (torque, motor, speed) = (torque.value(), motor.value(), speed.value());
+    let expected = analytic_torque(&c, omega);
+    let [torque, motor, speed] = steady_turning(&c, omega);
     assert!(
         (speed - omega).abs() < 1e-3 * omega,
         "quill {speed} rad/s vs set point {omega}"
