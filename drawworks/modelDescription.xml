@@ -35,14 +35,14 @@
   </TypeDefinitions>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <ScalarVariable name="hook_load" valueReference="1" causality="input" variability="continuous" description="Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own)">
-      <Real declaredType="Force" unit="N" start="0.0"/>
+    <ScalarVariable name="hook_load" valueReference="1" causality="input" variability="continuous" description="Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); down to -1 N is a master's rounding of 0, read as 0 (the string cannot push the hook up); at most 2e7 N (2000 t), beyond the largest hook ratings (1250 t)">
+      <Real declaredType="Force" unit="N" min="-1" max="2e7" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="hook_speed_command" valueReference="2" causality="input" variability="continuous" description="The driller's lever: hook speed wanted, positive down (the speed loop turns it into drum speed)">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="hook_speed_command" valueReference="2" causality="input" variability="continuous" description="The driller's lever: hook speed wanted, positive down (the speed loop turns it into drum speed); at most 10 m/s either way, beyond the fastest blocks (about 2 m/s; the motor power limit caps the speed anyway)">
+      <Real unit="m/s" min="-10" max="10" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wob_setpoint" valueReference="3" causality="input" variability="continuous" description="WOB the autodriller holds (control_mode = autodriller), as the surface_wob it infers">
-      <Real declaredType="Force" unit="N" start="0.0"/>
+    <ScalarVariable name="wob_setpoint" valueReference="3" causality="input" variability="continuous" description="WOB the autodriller holds (control_mode = autodriller), as the surface_wob it infers; 0 to 5e6 N, as the string scenarios' WOB (the heaviest bits take about 5e5 N)">
+      <Real declaredType="Force" unit="N" min="0" max="5e6" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="hook_displacement" valueReference="10" causality="output" variability="continuous" initial="calculated" description="Hook (travelling block) displacement, positive down, 0 at the start">
       <Real unit="m"/>
@@ -80,77 +80,77 @@
     <ScalarVariable name="commanded_hook_speed" valueReference="41" causality="output" variability="continuous" initial="calculated" description="Hook speed the drive follows: the lever, or the autodriller's command, positive down">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="sheave_efficiency" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Efficiency K of one turning sheave (API RP 9B plain bearings: 0.9615; roller bearings about 0.98)">
-      <Real unit="1" start="0.9615"/>
+    <ScalarVariable name="sheave_efficiency" valueReference="100" causality="parameter" variability="fixed" initial="exact" description="Efficiency K of one turning sheave (API RP 9B plain bearings: 0.9615; roller bearings about 0.98); 1 = frictionless; below 0.9 runs with a warning; at least 0.5 (a sheave that loses half the tension is seized)">
+      <Real unit="1" min="0.5" max="1" start="0.9615"/>
     </ScalarVariable>
-    <ScalarVariable name="travelling_mass" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Travelling equipment: block, hook, top drive, links and elevator">
-      <Real unit="kg" start="35000.0"/>
+    <ScalarVariable name="travelling_mass" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Travelling equipment: block, hook, top drive, links and elevator (workover blocks about 2 t; 350 t land rigs 35 t); 100 kg to 5e5 kg, above 1.5e5 kg runs with a warning">
+      <Real unit="kg" min="100" max="500000" start="35000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drum_radius" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Drum radius to the centre of the first wrap layer">
-      <Real unit="m" start="0.42"/>
+    <ScalarVariable name="drum_radius" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Drum radius to the centre of the first wrap layer (drums have 0.3-0.6 m, 20-30 line diameters); 0.1-2 m">
+      <Real unit="m" min="0.1" max="2" start="0.42"/>
     </ScalarVariable>
-    <ScalarVariable name="line_diameter" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Drill-line diameter">
-      <Real unit="m" start="0.034925"/>
+    <ScalarVariable name="line_diameter" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Drill-line diameter (1/2 in = 12.7 mm on small rigs to 2-1/4 in = 57 mm offshore); 5-100 mm; it sets the step of the layer radius">
+      <Real unit="m" min="0.005" max="0.1" start="0.034925"/>
     </ScalarVariable>
-    <ScalarVariable name="initial_line_on_drum" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Line on the drum at the start (only with wraps_per_layer &gt; 0)">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="initial_line_on_drum" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Line on the drum at the start (only with wraps_per_layer &gt; 0); at most 1e4 m, and it must fit in half the drum's 40 layers">
+      <Real unit="m" min="0" max="10000" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="drum_inertia" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Inertia turning with the drum, motor rotors through the gearbox included">
-      <Real unit="kg.m2" start="8000.0"/>
+    <ScalarVariable name="drum_inertia" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Inertia turning with the drum, motor rotors through the gearbox included (default 8000: drum 1000, two 15 kg.m2 rotors x 15^2); 10 to 1e6 kg.m2 (a six-motor offshore drawworks has about 1e5)">
+      <Real unit="kg.m2" min="10" max="1e6" start="8000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="gear_ratio" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Gearbox ratio, motor speed / drum speed">
-      <Real unit="1" start="15.0"/>
+    <ScalarVariable name="gear_ratio" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Gearbox ratio, motor speed / drum speed (1 = direct-drive permanent-magnet drawworks; AC drives 10-40); 1-100">
+      <Real unit="1" min="1" max="100" start="15.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_torque_limit" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="Largest motor torque at the motor shaft, all motors">
-      <Real unit="N.m" start="14000.0"/>
+    <ScalarVariable name="motor_torque_limit" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="Largest motor torque at the motor shaft, all motors (two 750 kW AC motors: 14 kN.m; direct-drive motors some 100 kN.m); 100 N.m to 1e6 N.m">
+      <Real unit="N.m" min="100" max="1e6" start="14000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="motor_power_limit" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="Largest motor power, motoring or regenerating">
-      <Real unit="W" start="1500000.0"/>
+    <ScalarVariable name="motor_power_limit" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="Largest motor power, motoring or regenerating (workover rigs about 200 kW, 2000 hp land rigs 1.5 MW, the largest offshore drawworks 6000-8000 hp, 4.5-6 MW); 1e4 W to 2e7 W, above 1e7 W runs with a warning">
+      <Real unit="W" min="10000" max="2e7" start="1500000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="line_stiffness" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="Stiffness of the drill line seen at the hook (n^2 E_w A_w / line length)">
-      <Real unit="N/m" start="10000000.0"/>
+    <ScalarVariable name="line_stiffness" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="Stiffness of the drill line seen at the hook, n^2 E_w A_w / line length (default 1e7: 10 lines of 1-3/8 in, 370 m); 1e4 N/m (one 1/2-in line, E_w A_w about 5e6 N, over 500 m) to 1e9 N/m (24 lines of 2-1/4 in, 1.2e8 N, over 100 m)">
+      <Real unit="N/m" min="10000" max="1e9" start="10000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="line_damping" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="Viscous damping of the drill line seen at the hook">
-      <Real unit="N.s/m" start="24000.0"/>
+    <ScalarVariable name="line_damping" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="Viscous damping of the drill line seen at the hook (default 2.4e4: 2 % of critical, 2 sqrt(k m), for the default block; ropes have 1-3 %); 0 to 1e7 N.s/m, 8 times critical for the defaults">
+      <Real unit="N.s/m" min="0" max="1e7" start="24000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_gain" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="Proportional gain of the drum speed loop (drum torque per drum speed error)">
-      <Real unit="N.m.s/rad" start="40000.0"/>
+    <ScalarVariable name="speed_gain" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="Proportional gain of the drum speed loop (drum torque per drum speed error; drum_inertia x the loop bandwidth, default 5 rad/s); 0 to 1e8 (100 rad/s on 1e6 kg.m2)">
+      <Real unit="N.m.s/rad" min="0" max="1e8" start="40000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_integral_gain" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="Integral gain of the drum speed loop (drum torque per radian of drum angle error)">
-      <Real unit="N.m/rad" start="50000.0"/>
+    <ScalarVariable name="speed_integral_gain" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="Integral gain of the drum speed loop (drum torque per radian of drum angle error; speed_gain x bandwidth / 4); 0 to 1e10 (2.5e9 for the largest speed_gain at 100 rad/s)">
+      <Real unit="N.m/rad" min="0" max="1e10" start="50000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="brake_holding_torque" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="Holding torque of the brake at the drum">
-      <Real unit="N.m" start="400000.0"/>
+    <ScalarVariable name="brake_holding_torque" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="Holding torque of the brake at the drum (default 4e5: twice the drum torque of the rated 350 t on 10 lines); 1e3 N.m to 1e7 N.m, ten times the 8e5 N.m that 1250 t on 12 lines needs at a 0.8 m drum radius">
+      <Real unit="N.m" min="1000" max="1e7" start="400000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="sheave_friction_travel" valueReference="114" causality="parameter" variability="fixed" initial="exact" description="Fast-line travel over which the sheave friction turns over when the line reverses">
-      <Real unit="m" start="0.05"/>
+    <ScalarVariable name="sheave_friction_travel" valueReference="114" causality="parameter" variability="fixed" initial="exact" description="Fast-line travel over which the sheave friction turns over when the line reverses (default 5 cm: a few degrees of sheave rotation); 0.1 mm to 10 m (two turns of a 1.5 m sheave)">
+      <Real unit="m" min="1e-4" max="10" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="max_substep" valueReference="115" causality="parameter" variability="fixed" initial="exact" description="Largest internal time step">
-      <Real unit="s" start="0.001"/>
+    <ScalarVariable name="max_substep" valueReference="115" causality="parameter" variability="fixed" initial="exact" description="Largest internal time step; the model also stays below a tenth of the inverse of its fastest rate (block on line, damping, speed loop); at least 1e-6 s, and a communication step needing more than 1e8 sub-steps (a few seconds of computing) is refused, so no fmi2DoStep runs unbounded">
+      <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="rop_limit" valueReference="120" causality="parameter" variability="fixed" initial="exact" description="Autodriller: fastest pay-out (the ROP limit)">
-      <Real unit="m/s" start="0.016666666666666666"/>
+    <ScalarVariable name="rop_limit" valueReference="120" causality="parameter" variability="fixed" initial="exact" description="Autodriller: fastest pay-out, the ROP limit (default 60 m/h); 1e-5 m/s (0.036 m/h) to 0.1 m/s (360 m/h, beyond the fastest drilling, about 150 m/h)">
+      <Real unit="m/s" min="1e-5" max="0.1" start="0.016666666666666666"/>
     </ScalarVariable>
-    <ScalarVariable name="wob_p_gain" valueReference="121" causality="parameter" variability="fixed" initial="exact" description="Autodriller: hook speed per newton of WOB error">
-      <Real unit="m/(s.N)" start="2.5e-7"/>
+    <ScalarVariable name="wob_p_gain" valueReference="121" causality="parameter" variability="fixed" initial="exact" description="Autodriller: hook speed per newton of WOB error (default 2.5e-7); at most 1e-5, so that even a short stiff string (1e7 N/m) answers in 1/(k K_p) &gt;= 10 ms, slower than the drawworks' speed loop">
+      <Real unit="m/(s.N)" min="0" max="1e-5" start="2.5e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="wob_i_gain" valueReference="122" causality="parameter" variability="fixed" initial="exact" description="Autodriller: integral gain, hook speed per newton-second of WOB error">
-      <Real unit="m/(s2.N)" start="6.25e-9"/>
+    <ScalarVariable name="wob_i_gain" valueReference="122" causality="parameter" variability="fixed" initial="exact" description="Autodriller: integral gain, hook speed per newton-second of WOB error (default wob_p_gain / 40 s); at most 1e-5, the largest wob_p_gain with its integral corner at 1 s">
+      <Real unit="m/(s2.N)" min="0" max="1e-5" start="6.25e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="tag_threshold" valueReference="123" causality="parameter" variability="fixed" initial="exact" description="Drop of the filtered weight-indicator reading below the tare that counts as the tag">
-      <Real declaredType="Force" unit="N" start="20000.0"/>
+    <ScalarVariable name="tag_threshold" valueReference="123" causality="parameter" variability="fixed" initial="exact" description="Drop of the filtered weight-indicator reading below the tare that counts as the tag (default 20 kN, above the ringing of the hook load); 100 N to 1e6 N (100 t)">
+      <Real declaredType="Force" unit="N" min="100" max="1e6" start="20000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="hook_load_filter_time" valueReference="124" causality="parameter" variability="fixed" initial="exact" description="Time constant of the filter on the weight-indicator reading">
-      <Real unit="s" start="1.0"/>
+    <ScalarVariable name="hook_load_filter_time" valueReference="124" causality="parameter" variability="fixed" initial="exact" description="Time constant of the filter on the weight-indicator reading (default 1 s, as a driller's WOB display); 1 ms to 100 s">
+      <Real unit="s" min="0.001" max="100" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tare_delay" valueReference="125" causality="parameter" variability="fixed" initial="exact" description="Off bottom the tare is the filtered reading of tare_delay to 2 tare_delay ago">
-      <Real unit="s" start="10.0"/>
+    <ScalarVariable name="tare_delay" valueReference="125" causality="parameter" variability="fixed" initial="exact" description="Off bottom the tare is the filtered reading of tare_delay to 2 tare_delay ago (default 10 s); 0.1 s to 3600 s">
+      <Real unit="s" min="0.1" max="3600" start="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="lines" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="Lines strung between crown and travelling block (8-12 on land rigs)">
-      <Integer start="10"/>
+    <ScalarVariable name="lines" valueReference="200" causality="parameter" variability="fixed" initial="exact" description="Lines strung between crown and travelling block (8-12 on land rigs, 12-16 offshore); 1-24, above 16 runs with a warning">
+      <Integer min="1" max="24" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="wraps_per_layer" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Wraps per layer on the drum; 0 keeps the drum radius constant">
-      <Integer start="0"/>
+    <ScalarVariable name="wraps_per_layer" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Wraps per layer on the drum (a 1.5 m drum holds 42 of 1-3/8 in line); 0 keeps the drum radius constant; at most 200 (a 2 m drum of 1/2-in line has 160)">
+      <Integer min="0" max="200" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="control_mode" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Who sets the hook speed: the lever or the autodriller">
       <Enumeration declaredType="ControlMode" min="1" max="2" start="1"/>

@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 
+use fmi2::Bounded;
+
 /// Everything that can go wrong when building or running a simulation.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
@@ -26,7 +28,7 @@ pub enum Error {
     },
     /// One call would need more internal steps than a call may take.
     #[error(
-        "a step of {step} s needs {substeps} internal steps of {dt:e} s on {nodes} nodes ({updates:e} node updates), more than the {bound:e} one call may take (several seconds of computing); use steps of at most {largest:e} s"
+        "a step of {} s needs {} internal steps of {dt:e} s on {nodes} nodes ({updates:e} node updates), more than the {bound:e} one call may take (several seconds of computing); use steps of at most {largest:e} s", .step.show(), .substeps.show()
     )]
     TooMuchWork {
         /// Requested step [s].
@@ -65,7 +67,7 @@ pub enum Error {
         message: String,
     },
     /// A step input (hook displacement, WOB, step size) is not usable.
-    #[error("invalid input `{name}` = {value}: {allowed}")]
+    #[error("invalid input `{name}` = {}: {allowed}", .value.show())]
     InvalidInput {
         /// Input name.
         name: &'static str,
@@ -91,11 +93,12 @@ pub enum Error {
 pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
-    /// Shorthand for [`Error::InvalidParameter`].
-    pub fn param(name: &str, value: impl std::fmt::Display, allowed: &str) -> Self {
+    /// Shorthand for [`Error::InvalidParameter`]; the value is shown as
+    /// [`fmi2::Bounded::show`] does (`1e300`, not 300 digits).
+    pub fn param(name: &str, value: impl Bounded, allowed: &str) -> Self {
         Error::InvalidParameter {
             name: name.to_string(),
-            value: value.to_string(),
+            value: value.show(),
             allowed: allowed.to_string(),
         }
     }

@@ -18,12 +18,15 @@
 
 use std::path::{Path, PathBuf};
 
+use drawworks::model::{HOOK_SPEED_COMMAND_RANGE_M_S, WOB_SETPOINT_RANGE_N};
 use drawworks::{Drawworks, DrawworksConfig, StepInputs};
 use serde::{Deserialize, Serialize};
 
 use crate::config::ModelConfig;
 use crate::error::{Error, Result};
-use crate::scenario::{check_timing, default_output_step, locate, read_toml};
+use crate::scenario::{
+    TOP_DRIVE_RPM, check_timing, default_output_step, locate, located_warning, read_toml,
+};
 use crate::solver::{Simulation, StepInput};
 
 /// What the driller does over time.
@@ -91,20 +94,38 @@ impl Driller {
         !self.brake_released.iter().any(|&[a, b]| t >= a && t < b)
     }
 
+    /// Checks the points; their values against the ranges of the Drawworks FMU's inputs
+    /// and the string scenarios' top-drive speed, in the same words.
     fn validate(&self) -> Result<()> {
-        for (name, points, unit) in [
-            ("speed", &self.speed, "speed m/s"),
-            ("wob_setpoint", &self.wob_setpoint, "WOB N"),
-            ("rotary_speed_rpm", &self.rotary_speed_rpm, "speed rpm"),
+        for (name, points, unit, range) in [
+            ("speed", &self.speed, "m/s", HOOK_SPEED_COMMAND_RANGE_M_S),
+            (
+                "wob_setpoint",
+                &self.wob_setpoint,
+                "N",
+                WOB_SETPOINT_RANGE_N,
+            ),
+            (
+                "rotary_speed_rpm",
+                &self.rotary_speed_rpm,
+                "rpm",
+                fmi2::Range::new(TOP_DRIVE_RPM.0, TOP_DRIVE_RPM.1),
+            ),
         ] {
             for (i, q) in points.iter().enumerate() {
-                if !(q[0].is_finite() && q[0] >= 0.0 && q[1].is_finite()) {
+                if !(q[0].is_finite() && q[0] >= 0.0) {
                     return Err(Error::param(
                         name,
                         format!("{q:?} (point {})", i + 1),
-                        &format!("must be [time >= 0 s, finite {unit}]"),
+                        "the time must be finite and >= 0 s",
                     ));
                 }
+                range
+                    .check(name, &q[1], unit)
+                    .map_err(|message| Error::OutOfRange {
+                        name: name.to_string(),
+                        message: format!("{message} (point {})", i + 1),
+                    })?;
                 if i > 0 && q[0] <= points[i - 1][0] {
                     return Err(Error::param(
                         name,
@@ -209,6 +230,9 @@ pub struct RigFile {
     pub scenario: RigScenario,
     /// Folder of the file.
     pub base: PathBuf,
+    /// Legal but suspicious values (string and drawworks), each naming the file, line and
+    /// field.
+    pub warnings: Vec<String>,
 }
 
 /// The coupled pair at the current time.
@@ -309,6 +333,10 @@ fn drawworks_param(e: drawworks::Error) -> Error {
             value,
             allowed,
         } => Error::param(&format!("drawworks.{name}"), value, &allowed),
+        drawworks::Error::OutOfRange { name, message } => Error::OutOfRange {
+            name: format!("drawworks.{name}"),
+            message,
+        },
         other => other.into(),
     }
 }
@@ -319,8 +347,19 @@ impl RigFile {
     pub fn load(path: &Path) -> Result<Self> {
         let (scenario, text) = read_toml(path)?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        let file = RigFile { scenario, base };
+        let mut file = RigFile {
+            scenario,
+            base,
+            warnings: Vec::new(),
+        };
         file.build().map_err(|e| locate(path, &text, e))?;
+        let s = &file.scenario;
+        let mut warnings = s.model.check_ranges()?;
+        warnings.extend(s.drawworks.validate().map_err(drawworks_param)?);
+        file.warnings = warnings
+            .into_iter()
+            .map(|w| located_warning(path, &text, w))
+            .collect();
         Ok(file)
     }
 

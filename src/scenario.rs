@@ -57,7 +57,7 @@ const HOOK_ROP: (f64, f64) = (-10.0, 10.0);
 /// WOB mean and amplitude [N]: 5 MN is beyond the weight of any string.
 const WOB: (f64, f64) = (0.0, 5e6);
 /// Top-drive speed of a rotation profile [rpm]: top drives turn at most about 250 rpm.
-const TOP_DRIVE_RPM: (f64, f64) = (-1000.0, 1000.0);
+pub(crate) const TOP_DRIVE_RPM: (f64, f64) = (-1000.0, 1000.0);
 /// Torque on bit of a rotation profile [N·m]: bits take at most some 50 kN·m.
 const TORQUE_ON_BIT: (f64, f64) = (-1e6, 1e6);
 /// WOB frequency [Hz].
@@ -427,10 +427,7 @@ impl ScenarioFile {
         let warnings = file.validate().map_err(|e| locate(path, &text, e))?;
         file.warnings = warnings
             .into_iter()
-            .map(|w| {
-                let name = w.split(' ').next().unwrap_or_default();
-                Error::file(path, field_line(&text, name), w.clone()).to_string()
-            })
+            .map(|w| located_warning(path, &text, w))
             .collect();
         Ok(file)
     }
@@ -570,6 +567,13 @@ pub(crate) fn read_toml<T: DeserializeOwned>(path: &Path) -> Result<(T, String)>
         Error::file(path, line, format!("{}{context}", e.message().trim()))
     })?;
     Ok((value, text))
+}
+
+/// A warning `w` (it starts with the variable's name) about the file `path` (text `text`),
+/// with the file and the line of the field.
+pub(crate) fn located_warning(path: &Path, text: &str, w: String) -> String {
+    let name = w.split(' ').next().unwrap_or_default();
+    Error::file(path, field_line(text, name), w.clone()).to_string()
 }
 
 /// A validation error of the file `path` (text `text`), with the line of the field named.

@@ -377,21 +377,83 @@ fn rig_writes_timeseries_and_plot() {
 
 #[test]
 fn bad_rig_scenario_names_file_line_and_field() {
-    let text = "name = \"x\"\nduration = 1.0\n[drawworks]\nlines = 0\n";
-    let err = refused_by("rig", text, "rig-lines");
-    assert!(
-        err.contains(":4") && err.contains("drawworks.lines"),
-        "{err}"
-    );
-    let text = "name = \"x\"\nduration = 1.0\n[drawworks]\nsheave_efficiency = 1.2\n";
-    let err = refused_by("rig", text, "rig-k");
-    assert!(err.contains(":4") && err.contains("(0.5, 1]"), "{err}");
+    // The Drawworks FMU refuses these values with the same words (drawworks/tests/fmu_description.rs).
+    for (section, field, value, words) in [
+        (
+            "drawworks",
+            "lines",
+            "0",
+            "lines = 0: outside the valid range [1, 24]",
+        ),
+        (
+            "drawworks",
+            "sheave_efficiency",
+            "1.2",
+            "sheave_efficiency = 1.2: outside the valid range [0.5, 1]",
+        ),
+        (
+            "drawworks",
+            "brake_holding_torque",
+            "1e300",
+            "brake_holding_torque = 1e300 N.m: outside the valid range [1000, 1e7] N.m",
+        ),
+        (
+            "drawworks",
+            "max_substep",
+            "1e-300",
+            "max_substep = 1e-300 s: outside the valid range [1e-6, 0.1] s",
+        ),
+        (
+            "driller",
+            "speed",
+            "[[0.0, 0.0], [1.0, -20.0]]",
+            "speed = -20 m/s: outside the valid range [-10, 10] m/s (point 2)",
+        ),
+        (
+            "driller",
+            "wob_setpoint",
+            "[[0.0, -1e300]]",
+            "wob_setpoint = -1e300 N: outside the valid range [0, 5e6] N (point 1)",
+        ),
+    ] {
+        let text = format!("name = \"x\"\nduration = 1.0\n[{section}]\n{field} = {value}\n");
+        let err = refused_by("rig", &text, &format!("rig-{field}"));
+        assert!(err.contains(&format!("bad.toml:4: {words}")), "{err}");
+    }
     let text = "name = \"x\"\nduration = 1.0\n[driller]\nspeed = [[1.0, 0.0], [0.5, 1.0]]\n";
     let err = refused_by("rig", text, "rig-speed");
     assert!(
         err.contains(":4") && err.contains("times must increase"),
         "{err}"
     );
+}
+
+#[test]
+fn suspicious_rig_values_run_with_a_warning_naming_file_and_line() {
+    let (path, stderr) = warned(
+        "rig",
+        "name = \"x\"\nduration = 0.02\n[drawworks]\nsheave_efficiency = 0.85\nlines = 20\n",
+        "rig-warning",
+    );
+    for (line, words) in [
+        (4, "sheave_efficiency = 0.85: legal but below 0.9"),
+        (5, "lines = 20: legal but above 16"),
+    ] {
+        assert!(
+            stderr.contains(&format!("dtd: warning: {}:{line}: {words}", path.display())),
+            "{stderr}"
+        );
+    }
+}
+
+/// Runs `dtd <command>` on `scenario_text`, expects success, returns the file and stderr.
+fn warned(command: &str, scenario_text: &str, name: &str) -> (PathBuf, String) {
+    let dir = temp_dir(name);
+    let path = dir.join("odd.toml");
+    std::fs::write(&path, scenario_text).unwrap();
+    let (ok, stderr) = dtd_out(command, &path, &dir.join("out"));
+    assert!(ok, "{stderr}");
+    (path, stderr)
 }
 
 #[test]
@@ -452,15 +514,11 @@ fn turning_scenario_writes_torque_columns_and_plot() {
 
 #[test]
 fn suspicious_values_run_with_a_warning_naming_file_and_line() {
-    let dir = temp_dir("warning");
-    let path = dir.join("odd.toml");
-    std::fs::write(
-        &path,
+    let (path, stderr) = warned(
+        "run",
         "name = \"x\"\nduration = 0.1\n[model.friction]\nmu_static = 1.3\nmu_dynamic = 1.2\n[hook]\nprofile = \"still\"\n",
-    )
-    .unwrap();
-    let (ok, stderr) = dtd_out("run", &path, &dir.join("out"));
-    assert!(ok, "{stderr}");
+        "warning",
+    );
     for (line, name) in [(4, "mu_static = 1.3"), (5, "mu_dynamic = 1.2")] {
         assert!(
             stderr.contains(&format!(

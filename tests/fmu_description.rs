@@ -21,53 +21,44 @@ fn checked_in_model_description_matches_the_variable_table() {
     );
 }
 
-/// README.md's variable table sits between these two lines.
-const README_BEGIN: &str = "<!-- variables table: generated from src/fmi2/variables.rs -->\n";
+/// README.md's variable tables sit between a begin line and this end line.
 const README_END: &str = "<!-- end of the variables table -->\n";
 
 #[test]
-fn readme_variable_table_matches_the_variable_table() {
+fn readme_variable_tables_match_the_variable_tables() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
-    let readme = std::fs::read_to_string(path).expect("README.md");
-    let begin = readme
-        .find(README_BEGIN)
-        .expect("README has the begin marker")
-        + README_BEGIN.len();
-    let end = readme.find(README_END).expect("README has the end marker");
+    let mut readme = std::fs::read_to_string(path).expect("README.md");
+    for (begin_marker, generated) in [
+        (
+            "<!-- variables table: generated from src/fmi2/variables.rs -->\n",
+            variables_markdown(),
+        ),
+        (
+            "<!-- variables table: generated from drawworks/src/fmi2/variables.rs -->\n",
+            drawworks::fmi2::model_description::variables_markdown(),
+        ),
+    ] {
+        let begin = readme
+            .find(begin_marker)
+            .unwrap_or_else(|| panic!("README has the marker {begin_marker}"))
+            + begin_marker.len();
+        let end = begin
+            + readme[begin..]
+                .find(README_END)
+                .expect("README has the end marker");
+        readme = format!("{}{generated}{}", &readme[..begin], &readme[end..]);
+    }
     check_or_bless(
         Path::new(path),
-        &format!(
-            "{}{}{}",
-            &readme[..begin],
-            variables_markdown(),
-            &readme[end..]
-        ),
-        "README.md's variable table drifted from src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test --test fmu_description` and review the diff",
+        &readme,
+        "README.md's variable tables drifted from src/fmi2/variables.rs or drawworks/src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test --test fmu_description` and review the diff",
     );
 }
 
 #[test]
 fn every_parameter_has_a_range_holding_its_default() {
-    let defaults = Values::default();
-    for v in REALS.iter().filter(|v| v.causality == Causality::Parameter) {
-        let range = v.range.unwrap_or_else(|| panic!("{} has no range", v.name));
-        assert!(range.min < range.max, "{}", v.name);
-        assert_eq!(
-            range.check(v.name, &(v.get)(&defaults), v.unit),
-            Ok(None),
-            "{}",
-            v.name
-        );
-    }
-    for v in INTEGERS {
-        let range = v.range.unwrap_or_else(|| panic!("{} has no range", v.name));
-        assert_eq!(
-            range.check(v.name, &(v.get)(&defaults), v.unit),
-            Ok(None),
-            "{}",
-            v.name
-        );
-    }
+    let problems = DESCRIPTION.range_problems();
+    assert!(problems.is_empty(), "{problems:#?}");
 }
 
 #[test]

@@ -79,8 +79,11 @@ pub struct DrawworksConfig {
     pub speed_integral_gain: f64,
     /// Holding torque of the brake at the drum [N·m]. 4e5: about twice the drum torque of
     /// the rated 350 t on 10 lines at the 0.42 m radius (the brake must hold the rated load
-    /// with margin: disc brakes of such rigs are sized 1.5-2×).
-    pub brake_torque: f64,
+    /// with margin: disc brakes of such rigs are sized 1.5-2×). Named as the FMU variable
+    /// (the FMU's `brake_torque` is the output); scenario files may still spell it
+    /// `brake_torque`.
+    #[serde(alias = "brake_torque")]
+    pub brake_holding_torque: f64,
     /// Fast-line travel over which the sheave friction turns over when the line reverses
     /// [m] (Dahl's model, see [`crate::tackle`]): e^{-1} of the way after this travel.
     /// 0.05 m of fast line (5 mm at the hook on 10 lines): the bearings of the sheaves
@@ -136,7 +139,7 @@ impl Default for DrawworksConfig {
             line_damping: 2.4e4,
             speed_gain,
             speed_integral_gain: speed_gain * bandwidth / 4.0,
-            brake_torque: 4.0e5,
+            brake_holding_torque: 4.0e5,
             sheave_friction_travel: 0.05,
             max_substep: 1e-3,
             control_mode: ControlMode::SpeedCommand,
@@ -151,52 +154,12 @@ impl Default for DrawworksConfig {
 }
 
 impl DrawworksConfig {
-    /// Checks every parameter; the error names the field and what is allowed.
-    pub fn validate(&self) -> Result<()> {
-        if !(1..=100).contains(&self.lines) {
-            return Err(Error::param(
-                "lines",
-                self.lines,
-                "must be between 1 and 100",
-            ));
-        }
-        let k = self.sheave_efficiency;
-        if !(k.is_finite() && k > 0.5 && k <= 1.0) {
-            return Err(Error::param(
-                "sheave_efficiency",
-                k,
-                "must be in (0.5, 1] (1 = frictionless sheaves)",
-            ));
-        }
-        for (name, value) in [
-            ("travelling_mass", self.travelling_mass),
-            ("drum_radius", self.drum_radius),
-            ("line_diameter", self.line_diameter),
-            ("drum_inertia", self.drum_inertia),
-            ("gear_ratio", self.gear_ratio),
-            ("motor_torque_limit", self.motor_torque_limit),
-            ("motor_power_limit", self.motor_power_limit),
-            ("line_stiffness", self.line_stiffness),
-            ("brake_torque", self.brake_torque),
-            ("sheave_friction_travel", self.sheave_friction_travel),
-            ("max_substep", self.max_substep),
-            ("rop_limit", self.rop_limit),
-            ("tag_threshold", self.tag_threshold),
-            ("hook_load_filter_time", self.hook_load_filter_time),
-            ("tare_delay", self.tare_delay),
-        ] {
-            positive(name, value)?;
-        }
-        for (name, value) in [
-            ("initial_line_on_drum", self.initial_line_on_drum),
-            ("line_damping", self.line_damping),
-            ("speed_gain", self.speed_gain),
-            ("speed_integral_gain", self.speed_integral_gain),
-            ("wob_p_gain", self.wob_p_gain),
-            ("wob_i_gain", self.wob_i_gain),
-        ] {
-            non_negative(name, value)?;
-        }
+    /// Checks every parameter against the valid range of its FMU variable (the table in
+    /// [`crate::fmi2::variables`] holds them, so the FMU and scenario files refuse with the
+    /// same words), and that `initial_line_on_drum` fits on the drum; returns the warnings
+    /// of legal but suspicious values.
+    pub fn validate(&self) -> Result<Vec<String>> {
+        let warnings = crate::fmi2::variables::check_parameters(self)?;
         if self.wraps_per_layer > 0 {
             let half = self.wraps_per_layer as f64
                 * std::f64::consts::TAU
@@ -211,7 +174,7 @@ impl DrawworksConfig {
                 ));
             }
         }
-        Ok(())
+        Ok(warnings)
     }
 
     /// Effective drum radius with `line_on_drum` [m] of line spooled on it [m].
@@ -232,21 +195,5 @@ impl DrawworksConfig {
             radius += step;
         }
         radius
-    }
-}
-
-fn positive(name: &'static str, value: f64) -> Result<()> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::param(name, value, "must be a finite number > 0"))
-    }
-}
-
-fn non_negative(name: &'static str, value: f64) -> Result<()> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(Error::param(name, value, "must be a finite number >= 0"))
     }
 }

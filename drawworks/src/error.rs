@@ -1,5 +1,7 @@
 //! Errors of the drawworks model: each says what was wrong and what is allowed.
 
+use fmi2::Bounded;
+
 /// Everything the drawworks refuses.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
@@ -13,8 +15,17 @@ pub enum Error {
         /// What would have been accepted.
         allowed: String,
     },
+    /// A parameter or input is outside the valid range of its FMU variable (the message says
+    /// which, the value and the range, in the words of [`fmi2::Range`]).
+    #[error("{message}")]
+    OutOfRange {
+        /// Variable name, as in the FMU.
+        name: &'static str,
+        /// The complete message.
+        message: String,
+    },
     /// A step input is not usable.
-    #[error("invalid drawworks input `{name}` = {value}: {allowed}")]
+    #[error("invalid drawworks input `{name}` = {}: {allowed}", .value.show())]
     InvalidInput {
         /// Input name.
         name: &'static str,
@@ -25,7 +36,7 @@ pub enum Error {
     },
     /// The brake cannot hold the load it is asked to start with.
     #[error(
-        "the brake cannot hold the initial load: it needs {needed:.0} N·m at the drum, brake_torque is {available:.0} N·m"
+        "the brake cannot hold the initial load: it needs {} N·m at the drum, brake_holding_torque is {} N·m", .needed.show(), .available.show()
     )]
     BrakeCannotHold {
         /// Drum torque of the load at rest [N·m].
@@ -43,10 +54,11 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
     /// Shorthand for [`Error::InvalidParameter`].
-    pub fn param(name: &'static str, value: impl std::fmt::Display, allowed: &str) -> Self {
+    /// The value is shown as [`fmi2::Bounded::show`] does (`1e300`, not 300 digits).
+    pub fn param(name: &'static str, value: impl Bounded, allowed: &str) -> Self {
         Error::InvalidParameter {
             name,
-            value: value.to_string(),
+            value: value.show(),
             allowed: allowed.to_string(),
         }
     }

@@ -16,7 +16,7 @@
 //!   friction state σ, which turns over with the fast-line travel `r ω dt`.
 //! - Travelling block: `m dv/dt = m g + W − F` (W the hook load of the string, down).
 //! - Drum: `J dω/dt = G τ_m − r F_fast + τ_b`, the brake torque `τ_b` Coulomb-like with
-//!   sticking: it takes whatever value up to `brake_torque` stops the drum.
+//!   sticking: it takes whatever value up to `brake_holding_torque` stops the drum.
 //! - Motor: PI loop on the drum speed set by the driller's hook speed command,
 //!   `ω_ref = −n v_cmd / r`; torque limited to `motor_torque_limit` and to
 //!   `motor_power_limit / |ω_m|`; the integral stops while the torque saturates. With the
@@ -39,6 +39,7 @@
 //!   friction, which makes the weight indicator read the lowering load heavier
 //!   ([`crate::tackle`]: × 1.186 on 10 lines at K = 0.9615).
 
+use fmi2::Range;
 use serde::{Deserialize, Serialize};
 
 use crate::config::{ControlMode, DrawworksConfig};
@@ -50,8 +51,20 @@ pub const GRAVITY_M_S2: f64 = 9.81;
 /// A hook load this far below zero [N] is taken as a master's rounding of 0; below it, it
 /// is refused (the string cannot push the hook up through the elevator).
 pub const HOOK_LOAD_ROUNDING_N: f64 = 1.0;
-/// Longest communication step accepted [s] (bounds the sub-steps of one call).
+/// Valid hook loads [N]: from the rounding of 0 to 2000 t, beyond the largest hook ratings
+/// (1250 t).
+pub const HOOK_LOAD_RANGE_N: Range<f64> = Range::new(-HOOK_LOAD_ROUNDING_N, 2e7);
+/// Valid hook speed commands [m/s, + down]: beyond the fastest blocks (about 2 m/s).
+pub const HOOK_SPEED_COMMAND_RANGE_M_S: Range<f64> = Range::new(-10.0, 10.0);
+/// Valid WOB set points [N]: the string scenarios' WOB range.
+pub const WOB_SETPOINT_RANGE_N: Range<f64> = Range::new(0.0, 5e6);
+/// Smallest `max_substep` [s].
+pub const MIN_SUBSTEP_S: f64 = 1e-6;
+/// Longest communication step accepted [s].
 pub const MAX_STEP_S: f64 = 1.0e4;
+/// Most sub-steps one call may take (a few seconds of computing at some 20 ns each): a
+/// step needing more is refused before it starts, so no call runs unbounded.
+pub const MAX_SUBSTEPS_PER_CALL: f64 = 1e8;
 /// Fraction of the inverse fastest rate the internal step never exceeds.
 const RATE_SAFETY: f64 = 0.1;
 
@@ -95,7 +108,8 @@ pub struct Outputs {
     pub drum_speed: f64,
     /// Motor torque at the motor shaft, all motors [N·m, + hoisting].
     pub motor_torque: f64,
-    /// Motor power `τ_m ω_m` [W, + motoring, − regenerating].
+    /// Motor power `τ_m ω_m` at the motor speed the drive set its torque with (the last
+    /// sub-step's start), so never above `motor_power_limit` [W, + motoring, − regenerating].
     pub motor_power: f64,
     /// Pull of all lines on the travelling block [N].
     pub line_force: f64,
@@ -132,6 +146,8 @@ pub struct State {
     pub speed_integral: f64,
     /// Motor torque applied in the last sub-step [N·m, motor shaft].
     pub motor_torque: f64,
+    /// Motor power of the last sub-step, at its start speed [W].
+    pub motor_power: f64,
     /// Brake torque applied in the last sub-step [N·m, drum].
     pub brake_torque: f64,
     /// Sheave friction state σ: +1 hoisting, −1 lowering, 0 hung without running
@@ -173,6 +189,7 @@ impl Drawworks {
         let fastest = (c.line_stiffness / c.travelling_mass).sqrt()
             + c.line_damping / c.travelling_mass
             + c.speed_gain / c.drum_inertia
+            + (c.speed_integral_gain / c.drum_inertia).sqrt()
             + (c.line_stiffness * r * r / (n * n * c.drum_inertia)).sqrt();
         let mut drawworks = Drawworks {
             dt_max: c.max_substep.min(RATE_SAFETY / fastest),
@@ -190,7 +207,8 @@ impl Drawworks {
     }
 
     /// Internal time step used at most [s]: `min(max_substep, 0.1 / (√(k/m) + c/m +
-    /// speed_gain/J + √(k r²/(n² J))))`, a tenth of the time scale of the fastest rate.
+    /// speed_gain/J + √(speed_integral_gain/J) + √(k r²/(n² J))))`, a tenth of the time
+    /// scale of the fastest rate.
     pub fn internal_step(&self) -> f64 {
         self.dt_max
     }
@@ -202,10 +220,10 @@ impl Drawworks {
         let c = &self.config;
         let total = hook_load + c.travelling_mass * GRAVITY_M_S2;
         let needed = c.drum_radius_at(c.initial_line_on_drum) * total / f64::from(c.lines);
-        if needed > c.brake_torque {
+        if needed > c.brake_holding_torque {
             return Err(Error::BrakeCannotHold {
                 needed,
-                available: c.brake_torque,
+                available: c.brake_holding_torque,
             });
         }
         self.state = State {
@@ -234,9 +252,26 @@ impl Drawworks {
         }
         let hook_load = check_hook_load(inputs.hook_load)?;
         finite("hook_load_rate", inputs.hook_load_rate)?;
-        finite("hook_speed_command", inputs.hook_speed_command)?;
-        finite("wob_setpoint", inputs.wob_setpoint)?;
+        within(
+            "hook_speed_command",
+            inputs.hook_speed_command,
+            HOOK_SPEED_COMMAND_RANGE_M_S,
+            "m/s",
+        )?;
+        within(
+            "wob_setpoint",
+            inputs.wob_setpoint,
+            WOB_SETPOINT_RANGE_N,
+            "N",
+        )?;
         let steps = fmi2::substeps(h, self.dt_max);
+        if steps > MAX_SUBSTEPS_PER_CALL {
+            return Err(Error::InvalidInput {
+                name: "step size",
+                value: h,
+                allowed: "needs more than 1e8 sub-steps (internal_step is the largest): use shorter steps",
+            });
+        }
         let dt = h / steps;
         let before = self.state.clone();
         for j in 0..steps as usize {
@@ -288,6 +323,7 @@ impl Drawworks {
             state.initial_stretch,
             state.speed_integral,
             state.motor_torque,
+            state.motor_power,
             state.brake_torque,
             state.sheave_friction,
             state.filtered_hook_load,
@@ -357,16 +393,16 @@ impl Drawworks {
         s.hook_speed_command = command;
 
         // Motor and speed loop.
+        let motor_speed = s.drum_speed * c.gear_ratio;
         let motor_torque = if inputs.brake_engaged {
             s.speed_integral = load_torque;
             0.0
         } else {
             let error = -n * command / r - s.drum_speed;
             let demand = c.speed_gain * error + s.speed_integral;
-            let motor_speed = (s.drum_speed * c.gear_ratio).abs();
             let limit = c
                 .motor_torque_limit
-                .min(c.motor_power_limit / motor_speed.max(f64::MIN_POSITIVE));
+                .min(c.motor_power_limit / motor_speed.abs().max(f64::MIN_POSITIVE));
             let wanted = demand / c.gear_ratio;
             if wanted.abs() <= limit || error * demand < 0.0 {
                 s.speed_integral += c.speed_integral_gain * error * dt;
@@ -374,16 +410,16 @@ impl Drawworks {
             wanted.clamp(-limit, limit)
         };
 
-        // Drum with the brake: the brake takes up to brake_torque to stop the drum.
+        // Drum with the brake: the brake takes up to brake_holding_torque to stop the drum.
         let free = s.drum_speed + (c.gear_ratio * motor_torque - load_torque) * dt / c.drum_inertia;
         let (drum_speed, brake_torque) = if inputs.brake_engaged {
-            let reach = c.brake_torque * dt / c.drum_inertia;
+            let reach = c.brake_holding_torque * dt / c.drum_inertia;
             if free.abs() <= reach {
                 (0.0, -free * c.drum_inertia / dt)
             } else {
                 (
                     free - reach * free.signum(),
-                    -c.brake_torque * free.signum(),
+                    -c.brake_holding_torque * free.signum(),
                 )
             }
         } else {
@@ -416,6 +452,7 @@ impl Drawworks {
         );
         s.block_displacement += block_velocity * dt;
         s.motor_torque = motor_torque;
+        s.motor_power = motor_torque * motor_speed;
         s.brake_torque = brake_torque;
     }
 
@@ -435,7 +472,7 @@ impl Drawworks {
             measured_hook_load: f64::from(c.lines) * t.dead_line,
             drum_speed: s.drum_speed,
             motor_torque: s.motor_torque,
-            motor_power: s.motor_torque * s.drum_speed * c.gear_ratio,
+            motor_power: s.motor_power,
             line_force: force,
             brake_torque: s.brake_torque,
             drum_radius: r,
@@ -474,16 +511,18 @@ fn autodriller(c: &DrawworksConfig, s: &mut State, dt: f64, inputs: &StepInputs)
     command
 }
 
+/// `hook_load` within [`HOOK_LOAD_RANGE_N`], a master's rounding below 0 read as 0.
 fn check_hook_load(value: f64) -> Result<f64> {
-    if value.is_finite() && value >= -HOOK_LOAD_ROUNDING_N {
-        Ok(value.max(0.0))
-    } else {
-        Err(Error::InvalidInput {
-            name: "hook_load",
-            value,
-            allowed: "must be finite and >= 0 N (the string hangs from the hook)",
-        })
-    }
+    within("hook_load", value, HOOK_LOAD_RANGE_N, "N")?;
+    Ok(value.max(0.0))
+}
+
+/// `value` of input `name` within `range`, refused in the FMU's words.
+fn within(name: &'static str, value: f64, range: Range<f64>, unit: &str) -> Result<()> {
+    range
+        .check(name, &value, unit)
+        .map(|_| ())
+        .map_err(|message| Error::OutOfRange { name, message })
 }
 
 fn finite(name: &'static str, value: f64) -> Result<()> {

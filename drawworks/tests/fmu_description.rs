@@ -17,6 +17,19 @@ fn checked_in_model_description_matches_the_variable_table() {
 }
 
 #[test]
+fn every_parameter_and_input_has_a_range_holding_its_default() {
+    let problems = DESCRIPTION.range_problems();
+    assert!(problems.is_empty(), "{problems:#?}");
+    assert!(
+        REALS
+            .iter()
+            .filter(|v| v.causality != Causality::Output)
+            .all(|v| v.range.is_some()),
+        "every input has a range too"
+    );
+}
+
+#[test]
 fn value_references_and_names_are_unique() {
     assert_eq!(DESCRIPTION.check_unique(), Ok(()));
 }
@@ -33,14 +46,43 @@ fn every_parameter_round_trips_its_default_and_impossible_values_are_refused() {
     }
     let real = |name: &str| REALS.iter().find(|v| v.name == name).unwrap();
     let integer = |name: &str| INTEGERS.iter().find(|v| v.name == name).unwrap();
-    let refusal = (real("sheave_efficiency").set.unwrap())(&mut values, 1.05).unwrap_err();
-    assert!(refusal.contains("sheave_efficiency"), "{refusal}");
-    let refusal = (real("hook_load").set.unwrap())(&mut values, f64::NAN).unwrap_err();
-    assert!(refusal.contains("hook_load"), "{refusal}");
-    for lines in [0, -3] {
-        let refusal = (integer("lines").set.unwrap())(&mut values, lines).unwrap_err();
-        assert!(refusal.contains("lines"), "{refusal}");
+    let before = values.clone();
+    let refusal = real("sheave_efficiency")
+        .write(&mut values, 1.05)
+        .unwrap_err();
+    assert_eq!(
+        refusal,
+        "sheave_efficiency = 1.05: outside the valid range [0.5, 1]"
+    );
+    for bad in [f64::NAN, -1e300, 1e300, -2.0] {
+        let refusal = real("hook_load").write(&mut values, bad).unwrap_err();
+        assert!(
+            refusal.starts_with("hook_load = ")
+                && refusal.contains("outside the valid range [-1, 2e7] N"),
+            "{refusal}"
+        );
+        assert!(refusal.len() < 100, "{refusal}");
     }
+    for (name, bad) in [
+        ("wob_setpoint", -1.0),
+        ("hook_speed_command", f64::INFINITY),
+    ] {
+        let refusal = real(name).write(&mut values, bad).unwrap_err();
+        assert!(refusal.starts_with(&format!("{name} = ")), "{refusal}");
+    }
+    for lines in [0, -3, 25] {
+        let refusal = integer("lines").write(&mut values, lines).unwrap_err();
+        assert!(refusal.starts_with("lines = "), "{refusal}");
+    }
+    assert_eq!(
+        values.config, before.config,
+        "a refused value changes nothing"
+    );
+    let warning = real("sheave_efficiency")
+        .write(&mut values, 0.8)
+        .unwrap()
+        .expect("a suspicious value warns");
+    assert!(warning.contains("suspicious"), "{warning}");
     assert!(
         REALS
             .iter()

@@ -209,14 +209,14 @@ fn motor_power_limit_caps_the_hoisting_speed_at_power_times_efficiency_over_load
 
 #[test]
 fn brake_holds_its_load_and_lets_a_heavier_one_slip() {
-    // Static friction of the brake: below brake_torque nothing moves (and the driller's
+    // Static friction of the brake: below brake_holding_torque nothing moves (and the driller's
     // lever does nothing); above it the drum pays out. Once paying out, the sheave friction
     // lowers the fast-line tension to the lowering factor 0.80 of W/n (10 lines), which
     // helps the brake: a load 20 % too heavy at rest slips and is caught again; 50 % too
     // heavy runs away.
     let c = config(10);
     let r = c.drum_radius;
-    let holdable = c.brake_torque / r * 10.0 - weight(&c);
+    let holdable = c.brake_holding_torque / r * 10.0 - weight(&c);
     let mut dw = Drawworks::new(c.clone()).unwrap();
     dw.initialize(0.9 * holdable).unwrap();
     let held = StepInputs {
@@ -234,7 +234,7 @@ fn brake_holds_its_load_and_lets_a_heavier_one_slip() {
     };
     let o = *run(&mut dw, too_heavy, 2.0).last().unwrap();
     assert!(o.drum_speed < -0.1 && o.hook_velocity > 0.01, "{o:?}");
-    assert_eq!(o.brake_torque, c.brake_torque);
+    assert_eq!(o.brake_torque, c.brake_holding_torque);
     assert!(matches!(
         dw.initialize(1.2 * holdable),
         Err(Error::BrakeCannotHold { .. })
@@ -380,9 +380,38 @@ fn impossible_parameters_are_refused_naming_the_field() {
     ];
     for (c, field) in cases {
         match Drawworks::new(c) {
-            Err(Error::InvalidParameter { name, .. }) => assert_eq!(name, field),
+            Err(Error::InvalidParameter { name, .. } | Error::OutOfRange { name, .. }) => {
+                assert_eq!(name, field)
+            }
             other => panic!("{field}: {other:?}"),
         }
+    }
+}
+
+#[test]
+fn suspicious_parameters_run_with_a_warning_naming_them() {
+    assert_eq!(config(10).validate(), Ok(vec![]));
+    for (c, field) in [
+        (
+            DrawworksConfig {
+                sheave_efficiency: 0.85,
+                ..config(10)
+            },
+            "sheave_efficiency = 0.85: legal but below 0.9",
+        ),
+        (config(20), "lines = 20: legal but above 16"),
+        (
+            DrawworksConfig {
+                motor_power_limit: 1.2e7,
+                ..config(10)
+            },
+            "motor_power_limit = 1.2e7 W: legal but above 1e7 W",
+        ),
+    ] {
+        let warnings = c.validate().unwrap();
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+        assert!(warnings[0].starts_with(field), "{warnings:?}");
+        assert!(Drawworks::new(c).is_ok(), "{field}: legal, so it runs");
     }
 }
 
@@ -414,15 +443,54 @@ fn bad_inputs_are_refused_and_change_nothing() {
             },
             0.01,
         ),
+        (
+            StepInputs {
+                hook_speed_command: 20.0,
+                ..moving(0.0)
+            },
+            0.01,
+        ),
+        (
+            StepInputs {
+                wob_setpoint: -1e300,
+                ..moving(0.0)
+            },
+            0.01,
+        ),
+        (
+            StepInputs {
+                hook_load: 1e300,
+                ..moving(0.0)
+            },
+            0.01,
+        ),
         (moving(0.0), 0.0),
         (moving(0.0), f64::NAN),
+        (moving(0.0), -1e300),
     ] {
-        assert!(matches!(
-            dw.step(h, &inputs),
-            Err(Error::InvalidInput { .. })
-        ));
+        let e = dw.step(h, &inputs).unwrap_err();
+        assert!(
+            matches!(e, Error::InvalidInput { .. } | Error::OutOfRange { .. }),
+            "{e:?}"
+        );
         assert_eq!(dw.state(), &before);
+        // Numbers are shown readably: 1e300, not 300 digits.
+        let message = e.to_string();
+        assert!(message.len() < 200, "{message}");
     }
+    let e = dw
+        .step(
+            0.01,
+            &StepInputs {
+                hook_load: -1e300,
+                ..moving(0.0)
+            },
+        )
+        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "hook_load = -1e300 N: outside the valid range [-1, 2e7] N"
+    );
     // A master's rounding of zero is not an error.
     dw.step(
         0.01,
@@ -440,12 +508,13 @@ fn internal_step_is_a_tenth_of_the_fastest_time_scale() {
     let dw = Drawworks::new(config(10)).unwrap();
     assert_eq!(dw.internal_step(), 1e-3);
     let stiff = Drawworks::new(DrawworksConfig {
-        line_stiffness: 1e10,
+        line_stiffness: 1e9,
         ..config(10)
     })
     .unwrap();
-    // √(1e10/35000) = 535 rad/s dominates: dt ≈ 0.1/560.
-    assert!(stiff.internal_step() < 2e-4 && stiff.internal_step() > 1.5e-4);
+    // √(1e9/35000) = 169 rad/s dominates the sum 169 + 0.69 (damping) + 5 (speed_gain/J)
+    // + 2.5 (√(speed_integral_gain/J)) + 14.8 (drum on line) = 192 rad/s: dt = 0.1/192.
+    assert!((stiff.internal_step() - 0.1 / 192.0).abs() < 1e-6);
 }
 
 #[test]

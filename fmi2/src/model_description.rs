@@ -91,6 +91,32 @@ fn min_max<T: Bounded, V>(v: &Variable<T, V>) -> String {
         .unwrap_or_default()
 }
 
+/// [`Description::range_problems`] of one table of Real or Integer variables.
+fn range_problems_of<T: Bounded, V>(table: &[Variable<T, V>], values: &V) -> Vec<String> {
+    let mut problems = Vec::new();
+    for v in table.iter().filter(|v| v.causality != Causality::Output) {
+        match &v.range {
+            None if v.causality == Causality::Parameter => {
+                problems.push(format!("{} has no range", v.name));
+            }
+            None => {}
+            Some(range) if range.min >= range.max => {
+                problems.push(format!(
+                    "{}: empty range {}",
+                    v.name,
+                    range.describe(v.unit)
+                ));
+            }
+            Some(range) => match range.check(v.name, &(v.get)(values), v.unit) {
+                Ok(None) => {}
+                Ok(Some(warning)) => problems.push(format!("default: {warning}")),
+                Err(refusal) => problems.push(format!("default: {refusal}")),
+            },
+        }
+    }
+    problems
+}
+
 /// The valid range of a variable as the documentation shows it ("" when it has none).
 fn range_text<T: Bounded, V>(v: &Variable<T, V>) -> String {
     v.range
@@ -147,6 +173,16 @@ fn head<T, V>(listing: &mut Listing, v: &Variable<T, V>, continuous: bool) {
 }
 
 impl<V: Default> Description<V> {
+    /// What is wrong with the declared ranges (empty when nothing): a parameter without a
+    /// range, a range with min >= max, a default outside its range or suspicious.
+    pub fn range_problems(&self) -> Vec<String> {
+        let values = V::default();
+        let mut problems = Vec::new();
+        problems.extend(range_problems_of(self.reals, &values));
+        problems.extend(range_problems_of(self.integers, &values));
+        problems
+    }
+
     fn enumeration(&self, name: &str) -> Option<&Enumeration> {
         self.enumerations.iter().find(|e| e.name == name)
     }

@@ -32,6 +32,20 @@ impl Bounded for i32 {
     }
 }
 
+impl Bounded for u32 {
+    const HAS_UNIT: bool = false;
+    fn show(&self) -> String {
+        self.to_string()
+    }
+}
+
+impl Bounded for &str {
+    const HAS_UNIT: bool = false;
+    fn show(&self) -> String {
+        self.to_string()
+    }
+}
+
 impl Bounded for bool {
     const HAS_UNIT: bool = false;
     fn show(&self) -> String {
@@ -47,7 +61,7 @@ impl Bounded for String {
 }
 
 /// The closed interval `[min, max]` of legal values (FMI `min`/`max` are inclusive), and
-/// optionally a threshold above which a legal value is suspicious: it runs, with a warning.
+/// optionally thresholds beyond which a legal value is suspicious: it runs, with a warning.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Range<T: 'static> {
     /// Smallest legal value.
@@ -56,6 +70,8 @@ pub struct Range<T: 'static> {
     pub max: T,
     /// Values above this are legal but suspicious; the text says why.
     pub suspicious_above: Option<(T, &'static str)>,
+    /// Values below this are legal but suspicious; the text says why.
+    pub suspicious_below: Option<(T, &'static str)>,
 }
 
 impl<T: Bounded + Copy> Range<T> {
@@ -65,6 +81,7 @@ impl<T: Bounded + Copy> Range<T> {
             min,
             max,
             suspicious_above: None,
+            suspicious_below: None,
         }
     }
 
@@ -72,6 +89,14 @@ impl<T: Bounded + Copy> Range<T> {
     pub const fn suspicious_above(self, limit: T, why: &'static str) -> Self {
         Range {
             suspicious_above: Some((limit, why)),
+            ..self
+        }
+    }
+
+    /// The same range, with values below `limit` run with a warning saying `why`.
+    pub const fn suspicious_below(self, limit: T, why: &'static str) -> Self {
+        Range {
+            suspicious_below: Some((limit, why)),
             ..self
         }
     }
@@ -100,16 +125,22 @@ impl<T: Bounded> Range<T> {
                 self.describe(unit)
             ));
         }
-        Ok(self
+        let above = self
             .suspicious_above
             .as_ref()
             .filter(|(limit, _)| value > limit)
-            .map(|(limit, why)| {
-                format!(
-                    "{shown}: legal but above {}{unit_suffix}, which is suspicious: {why}; the model runs with it",
-                    limit.show()
-                )
-            }))
+            .map(|(limit, why)| ("above", limit, why));
+        let below = self
+            .suspicious_below
+            .as_ref()
+            .filter(|(limit, _)| value < limit)
+            .map(|(limit, why)| ("below", limit, why));
+        Ok(above.or(below).map(|(side, limit, why)| {
+            format!(
+                "{shown}: legal but {side} {}{unit_suffix}, which is suspicious: {why}; the model runs with it",
+                limit.show()
+            )
+        }))
     }
 }
 
@@ -153,5 +184,25 @@ mod tests {
             Err("max_time_step = 1e-300 s: outside the valid range [1e-6, 0.1] s".into())
         );
         assert_eq!(Range::new(1, 4).describe("FrictionModel"), "[1, 4]");
+        let k = Range::new(0.5, 1.0).suspicious_below(0.9, "worn bearings lose less");
+        assert_eq!(k.check("k", &0.95, "1"), Ok(None));
+        let w = k.check("k", &0.6, "1").unwrap().unwrap();
+        assert!(
+            w.starts_with("k = 0.6: legal but below 0.9, which is suspicious"),
+            "{w}"
+        );
+    }
+
+    #[test]
+    fn huge_and_tiny_numbers_are_shown_in_scientific_notation() {
+        use super::Bounded;
+        assert_eq!(1e300.show(), "1e300");
+        assert_eq!((-1.5e-300).show(), "-1.5e-300");
+        assert_eq!(123456.0.show(), "123456");
+        assert_eq!(f64::NEG_INFINITY.show(), "-inf");
+        assert_eq!(
+            Range::new(0.0, 1e7).check("x", &-1e300, "N"),
+            Err("x = -1e300 N: outside the valid range [0, 1e7] N".into())
+        );
     }
 }

@@ -101,7 +101,7 @@ pub fn positive(name: &str, v: f64) -> Result<f64, String> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(format!("{name} = {v}: must be finite and > 0"))
+        Err(format!("{name} = {}: must be finite and > 0", v.show()))
     }
 }
 
@@ -110,7 +110,7 @@ pub fn non_negative(name: &str, v: f64) -> Result<f64, String> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {
-        Err(format!("{name} = {v}: must be finite and >= 0"))
+        Err(format!("{name} = {}: must be finite and >= 0", v.show()))
     }
 }
 
@@ -119,6 +119,6 @@ pub fn finite(name: &str, v: f64) -> Result<f64, String> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(format!("{name} = {v}: must be finite"))
+        Err(format!("{name} = {}: must be finite", v.show()))
     }
 }

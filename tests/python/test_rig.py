@@ -159,10 +159,10 @@ def test_impossible_drawworks_parameters_are_refused_through_the_logger(tmp_path
     fmu.setupExperiment(startTime=0.0)
     with pytest.raises(FMICallException):
         fmu.setInteger([refs["lines"]], [0])
-    assert "lines" in messages.text() and "between 1 and 100" in messages.text()
+    assert "lines = 0: outside the valid range [1, 24]" in messages.text()
     with pytest.raises(FMICallException):
         fmu.setReal([refs["sheave_efficiency"]], [1.05])
-    assert "sheave_efficiency" in messages.lines[-1]
+    assert "sheave_efficiency = 1.05: outside the valid range [0.5, 1]" in messages.lines[-1]
     # Nothing was changed: the defaults still build and step.
     fmu.setReal([refs["hook_load"]], [400e3])
     fmu.enterInitializationMode()
@@ -183,13 +183,18 @@ def test_bad_hook_load_is_refused_through_the_logger_and_the_drawworks_goes_on(t
     fmu.exitInitializationMode()
     with pytest.raises(FMICallException):
         fmu.setReal([refs["hook_load"]], [float("nan")])
-    assert "hook_load" in messages.lines[-1] and "finite" in messages.lines[-1]
-    fmu.setReal([refs["hook_load"]], [-50e3])
-    with pytest.raises(FMICallException):
-        fmu.doStep(0.0, 0.01)
-    assert "hook_load" in messages.lines[-1] and ">= 0" in messages.lines[-1]
-    # The refused step changed nothing: with a good load the same step succeeds.
-    fmu.setReal([refs["hook_load"]], [400e3])
+    assert "hook_load = NaN N: outside the valid range [-1, 2e7] N" in messages.lines[-1]
+    for bad in (-50e3, -1e300, float("inf")):
+        with pytest.raises(FMICallException):
+            fmu.setReal([refs["hook_load"]], [bad])
+        assert "hook_load = " in messages.lines[-1] and "outside the valid range [-1, 2e7] N" in messages.lines[-1]
+        assert len(messages.lines[-1]) < 120, "numbers shown readably (1e300, not 300 digits)"
+    for name, bad in (("wob_setpoint", -1.0), ("hook_speed_command", 20.0), ("hook_speed_command", float("nan"))):
+        with pytest.raises(FMICallException):
+            fmu.setReal([refs[name]], [bad])
+        assert f"{name} = " in messages.lines[-1] and "outside the valid range" in messages.lines[-1]
+    # The refused values changed nothing: the 400 kN set before still steps.
+    assert fmu.getReal([refs["hook_load"]]) == [400e3]
     fmu.doStep(0.0, 0.01)
     hook, load = fmu.getReal([refs["hook_displacement"], refs["measured_hook_load"]])
     assert abs(hook) < 1e-6 and math.isfinite(load)
@@ -201,7 +206,7 @@ def test_a_brake_that_cannot_hold_the_string_is_refused_at_initialization(tmp_pa
     messages = Messages()
     fmu, refs = drawworks_slave(tmp_path, messages)
     fmu.setupExperiment(startTime=0.0)
-    fmu.setReal([refs["hook_load"]], [50e6])
+    fmu.setReal([refs["hook_load"]], [15e6])  # legal (below 2e7 N), but 4e5 N.m cannot hold it
     fmu.enterInitializationMode()
     with pytest.raises(FMICallException):
         fmu.exitInitializationMode()

@@ -64,6 +64,11 @@ pub fn model_description_xml() -> String {
     DESCRIPTION.model_description_xml()
 }
 
+/// The README's table of the variables (Markdown), with their valid ranges.
+pub fn variables_markdown() -> String {
+    DESCRIPTION.variables_markdown()
+}
+
 /// What the documentation says about the model, before the variables table.
 const ABOUT: &str = r#"<p>The hoisting system of a land drilling rig (FMI 2.0 Co-Simulation), the counterpart of the
 <code>DynamicTorqueDrag</code> string FMU: a drum with optional wrap layers, motors behind a gearbox

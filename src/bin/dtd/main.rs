@@ -141,6 +141,9 @@ fn run(path: &Path, out: &Path) -> CliResult {
 
 fn rig(path: &Path, out: &Path) -> CliResult {
     let file = RigFile::load(path)?;
+    for w in &file.warnings {
+        eprintln!("dtd: warning: {w}");
+    }
     let name = &file.scenario.name;
     eprintln!(
         "dtd: coupling drawworks and string on `{name}` ({} s simulated)",
