@@ -2,27 +2,24 @@
 several instances, reset, state rollback, and every misuse refused without a crash."""
 
 import math
-import shutil
 import subprocess
 import sys
 import threading
-from ctypes import byref, c_uint32, c_double
+from ctypes import c_uint32, c_double
 from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
+from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-from fmpy.logging import addLoggerProxy
 from fmpy.validation import validate_fmu
+
+from fmu_slave import FMU, Messages, slave, start, vr
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
 import dtd_cli  # noqa: E402
 from hook_profiles import trapezoidal  # noqa: E402
-
-FMU = ROOT / "target" / "fmu" / "DynamicTorqueDrag.fmu"
 
 TRIP_OUT = """
 name = "trip out for the FMU comparison"
@@ -38,63 +35,6 @@ start = 1.0
 duration = 10.0
 ramp_time = 2.0
 """
-
-
-@pytest.fixture(scope="session")
-def unzipped(tmp_path_factory):
-    """The built FMU, unpacked once per session."""
-    assert FMU.exists(), "build the FMU first: cargo run --release -p fmu_build"
-    folder = extract(str(FMU), str(tmp_path_factory.mktemp("fmu")))
-    yield folder
-    shutil.rmtree(folder, ignore_errors=True)
-
-
-@pytest.fixture(scope="session")
-def md():
-    """The built FMU's model description."""
-    return read_model_description(str(FMU))
-
-
-def vr(md, name):
-    """The value reference of the variable `name`."""
-    return next(v.valueReference for v in md.modelVariables if v.name == name)
-
-
-class Messages:
-    """Collects what the FMU logs through the fmi2CallbackLogger."""
-
-    def __init__(self):
-        self.lines = []
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-        addLoggerProxy(byref(self.callbacks))
-
-    def _log(self, env, name, status, category, message):
-        self.lines.append(message.decode())
-
-    def text(self):
-        return "\n".join(self.lines)
-
-
-def slave(unzipped, md, name="dtd", messages=None):
-    """An instantiated FMU (its log into `messages`, when given)."""
-    fmu = FMU2Slave(
-        guid=md.guid,
-        unzipDirectory=unzipped,
-        modelIdentifier=md.coSimulation.modelIdentifier,
-        instanceName=name,
-    )
-    fmu.instantiate(callbacks=None if messages is None else messages.callbacks)
-    return fmu
-
-
-def start(fmu, md, parameters=None):
-    """Sets the Real `parameters` (name: value) and runs the initialization."""
-    fmu.setupExperiment(startTime=0.0)
-    for name, value in (parameters or {}).items():
-        fmu.setReal([vr(md, name)], [value])
-    fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
 
 
 def dtd_run(tmp_path, interpolation, duration):

@@ -4,13 +4,12 @@ fmpy's for the same inputs."""
 
 import math
 
-from libcosimpy.CosimEnums import CosimVariableType
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimManipulator import CosimManipulator
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-from test_fmu import FMU, md, slave, start, unzipped, vr  # noqa: F401 (fixtures)
+from fmu_slave import FMU, slave, start, vr
 
 STEP = 0.01
 STEPS = 600
@@ -21,7 +20,7 @@ def hook(t):
     return -0.5 * max(0.0, t - 1.0)
 
 
-def test_libcosim_hook_load_equals_fmpy(unzipped, md):  # noqa: F811
+def test_libcosim_hook_load_equals_fmpy(unzipped, md):
     execution = CosimExecution.from_step_size(step_size=int(STEP * 1e9))
     index = execution.add_local_slave(CosimLocalSlave(fmu_path=str(FMU), instance_name="dtd"))
     manipulator = CosimManipulator.create_override()

@@ -9,14 +9,13 @@ import numpy as np
 from fmpy.fmi1 import FMICallException
 import pytest
 
+from fmu_slave import Messages
+
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "scripts"))
 import dtd_cli  # noqa: E402
 from dtd_fmu import Fmu  # noqa: E402
 import pumps  # noqa: E402
-
-sys.path.insert(0, str(ROOT / "tests" / "python"))
-from test_fmu import Messages  # noqa: E402
 
 
 @pytest.fixture(scope="module")
