@@ -35,7 +35,7 @@
   </TypeDefinitions>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <ScalarVariable name="hook_load" valueReference="1" causality="input" variability="continuous" description="Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); down to -1 N is a master's rounding of 0, read as 0 (the string cannot push the hook up); at most 2e7 N (2000 t), beyond the largest hook ratings (1250 t)">
+    <ScalarVariable name="hook_load" valueReference="1" causality="input" variability="continuous" description="Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); down to -1 N is a master's rounding of 0, read as 0 (the string cannot push the hook up); over a step it follows its derivative where the master sets one, else it is extrapolated from the last two values; at most 2e7 N (2000 t), beyond the largest hook ratings (1250 t)">
       <Real declaredType="Force" unit="N" min="-1" max="2e7" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="hook_speed_command" valueReference="2" causality="input" variability="continuous" description="The driller's lever: hook speed wanted, positive down (the speed loop turns it into drum speed); at most 10 m/s either way, beyond the fastest blocks (about 2 m/s; the motor power limit caps the speed anyway)">

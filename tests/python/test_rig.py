@@ -70,16 +70,14 @@ def runs(driller):
     return results
 
 
-@pytest.mark.parametrize("ms", [1, 2, 5])
-def test_fmpy_master_hook_load_within_1_percent_of_the_native_rig(runs, native, ms):
-    error = rig_masters.hook_load_error(runs[("fmpy", ms)], native)
-    assert error["samples"] > 4000
-    assert error["max_rel"] < 0.01, error
-
-
-@pytest.mark.parametrize("ms", [5])
-def test_libcosim_hook_load_within_1_percent_of_the_native_rig(runs, native, ms):
-    series = runs[("libcosim", ms)]
+# Up to 10 ms the hook load is within 1 % of the native rig in both masters. 10 ms needs the
+# drawworks' first-order hold of the hook load (docs/rig.md §8); libcosim at 1 and 2 ms
+# needs both FMUs to take the same sub-steps for a step that jitters by an ulp of the time
+# (fmi2::substeps, docs/rig.md §9).
+@pytest.mark.parametrize("ms", [1, 2, 5, 10])
+@pytest.mark.parametrize("master", ["libcosim", "fmpy"])
+def test_hook_load_within_1_percent_of_the_native_rig(runs, native, master, ms):
+    series = runs[(master, ms)]
     assert not isinstance(series, BaseException), series
     error = rig_masters.hook_load_error(series, native)
     assert error["samples"] > 4000
@@ -93,26 +91,6 @@ def test_libcosim_and_fmpy_master_agree(runs, ms):
     assert not isinstance(a, BaseException), a
     assert np.allclose(a[:, 0], b[:, 0])
     assert np.max(np.abs(a[:, 1] - b[:, 1])) < 1e-3 * np.max(np.abs(b[:, 1]))
-
-
-@pytest.mark.xfail(
-    reason="at 10 ms the largest hook-load error is 1.3 % (RMS 0.3 %), at the brake release "
-    "and the stop, where the hook load held over a step lags the block (docs/rig.md)",
-    strict=False,
-)
-@pytest.mark.parametrize("master", ["libcosim", "fmpy"])
-def test_10_ms_steps_within_1_percent(runs, native, master):
-    series = runs[(master, 10)]
-    assert rig_masters.hook_load_error(series, native)["max_rel"] < 0.01
-
-
-@pytest.mark.parametrize("ms", [1, 2])
-def test_libcosim_small_steps_within_1_percent(runs, native, ms):
-    """libcosim's step sizes jitter by an ulp of the time; both FMUs take the same
-    sub-steps for them (fmi2::substeps), so the 156 Hz blow-up of docs/rig.md §9 is gone."""
-    series = runs[("libcosim", ms)]
-    assert not isinstance(series, BaseException), series
-    assert rig_masters.hook_load_error(series, native)["max_rel"] < 0.01
 
 
 def test_closed_loop_equals_open_loop(runs, tmp_path):

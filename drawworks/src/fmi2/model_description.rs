@@ -81,7 +81,9 @@ velocity go out; the block and the drum are states, so no output depends directl
 <code>hook_load</code> set in initialization mode. Positive hook displacement and velocity are down, as the
 string's; drum speed, motor torque and brake torque are positive hoisting, motor power negative when
 regenerating. With <code>fmi2SetRealInputDerivatives</code> (order 1 of <code>hook_load</code>) the hook load follows
-its rate over the step; otherwise it is held. The state can be stored, restored and serialized.</p>
+that rate over the step (0 holds it); otherwise it is extrapolated from the last two values set
+(first-order hold), since the value set at a communication point answers the hook's motion up to
+that point and holding it would hand it to the block one step late. The state can be stored, restored and serialized.</p>
 <p>The defaults are a typical 2000 hp land rig rated 350 t on 10 lines (see the drawworks crate's
 <code>DrawworksConfig</code> for the source of each value).</p>
 "#;

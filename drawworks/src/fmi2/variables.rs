@@ -104,7 +104,7 @@ pub static REALS: &[Variable<f64>] = &[
         "hook_load",
         1,
         "N",
-        "Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); down to -1 N is a master's rounding of 0, read as 0 (the string cannot push the hook up); at most 2e7 N (2000 t), beyond the largest hook ratings (1250 t)",
+        "Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); down to -1 N is a master's rounding of 0, read as 0 (the string cannot push the hook up); over a step it follows its derivative where the master sets one, else it is extrapolated from the last two values; at most 2e7 N (2000 t), beyond the largest hook ratings (1250 t)",
         HOOK_LOAD_RANGE_N,
         hook_load
     ),
