@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{e2c0274c-a1f3-4ef8-ac7c-497c9d1fb159}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{6b6eb7e7-326f-4263-9d2a-e041b1f25e10}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -327,6 +327,9 @@
     <ScalarVariable name="use_hook_velocity" valueReference="301" causality="parameter" variability="fixed" initial="exact" description="The master passes hook_velocity: over a step the hook moves from where it is to hook_displacement + hook_velocity x step (no lag, no jump); false = it moves to hook_displacement">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="automatic_time_step" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="The model chooses the internal time step in place of max_time_step: 0.9 x the CFL limit, and on bottom no more than the bit contact's stability limit (8x fewer steps than 2e-4 s in the paper's case; stable hook loads within 0.15 %, see docs/speed.md); false = max_time_step">
+      <Boolean start="false"/>
+    </ScalarVariable>
     <ScalarVariable name="survey_file" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="Survey CSV (md, inclination, azimuth in m, deg, deg); empty = the built-in profile; relative names resolve in resources/">
       <String start=""/>
     </ScalarVariable>
@@ -366,7 +369,7 @@
       <Unknown index="30" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>
@@ -396,7 +399,7 @@
       <Unknown index="30"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
-      <Unknown index="92"/>
+      <Unknown index="93"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

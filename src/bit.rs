@@ -116,6 +116,23 @@ impl BitConfig {
         require_non_negative("motor_speed", self.motor_speed)
     }
 
+    /// The largest time step [s] at which the explicit scheme steps the bit node of mass
+    /// `mass` [kg] held by its segment of stiffness `segment_stiffness` [N/m] and this
+    /// contact, times `safety` (see [`Self::check_stable`]).
+    pub fn stable_time_step(&self, mass: f64, segment_stiffness: f64, safety: f64) -> f64 {
+        self.time_step_limit(mass, segment_stiffness, self.contact_stiffness, safety)
+    }
+
+    /// [`Self::stable_time_step`] with the contact stiffness `k` [N/m].
+    fn time_step_limit(&self, mass: f64, segment_stiffness: f64, k: f64, safety: f64) -> f64 {
+        let omega = ((segment_stiffness + k) / mass).sqrt();
+        if omega == 0.0 {
+            return f64::INFINITY;
+        }
+        let xi = self.contact_damping / (2.0 * mass * omega);
+        safety * 2.0 / omega * ((1.0 + xi * xi).sqrt() - xi)
+    }
+
     /// Refuses a contact that the explicit scheme cannot step: the bit node of mass `mass`
     /// [kg], held by its segment of stiffness `segment_stiffness` [N/m] and the contact,
     /// must satisfy the central-difference limit of a damped oscillator
@@ -129,14 +146,7 @@ impl BitConfig {
         dt: f64,
         safety: f64,
     ) -> Result<()> {
-        let limit = |k: f64| {
-            let omega = ((segment_stiffness + k) / mass).sqrt();
-            if omega == 0.0 {
-                return f64::INFINITY;
-            }
-            let xi = self.contact_damping / (2.0 * mass * omega);
-            safety * 2.0 / omega * ((1.0 + xi * xi).sqrt() - xi)
-        };
+        let limit = |k: f64| self.time_step_limit(mass, segment_stiffness, k, safety);
         if limit(self.contact_stiffness) >= dt {
             return Ok(());
         }

@@ -14,7 +14,7 @@ use crate::friction::FrictionConfig;
 use crate::integrity::{G105_YIELD_STRENGTH_PA, validate_clearance};
 use crate::mesh::Mesh;
 use crate::rotation::RotationConfig;
-use crate::solver::Simulation;
+use crate::solver::{Simulation, automatic_time_step};
 use crate::well::{Well, WellConfig};
 
 /// The string: inline sections (bit first) or a string-table CSV.
@@ -78,6 +78,9 @@ pub struct Numerics {
     pub segment_length: f64,
     /// Largest internal time step Δt [s]; must not exceed the CFL limit Δs/c.
     pub max_time_step: f64,
+    /// Let the model choose Δt ([`crate::solver::automatic_time_step`]) in place of
+    /// `max_time_step`.
+    pub automatic_time_step: bool,
 }
 
 impl Default for Numerics {
@@ -86,6 +89,7 @@ impl Default for Numerics {
         Numerics {
             segment_length: 9.0,
             max_time_step: 2e-4,
+            automatic_time_step: false,
         }
     }
 }
@@ -170,18 +174,22 @@ impl ModelConfig {
         self.bit.validate()?;
         self.check_ranges()?;
         let mesh = self.mesh(base)?;
-        if self.numerics.max_time_step > mesh.cfl_limit {
+        let time_step = if self.numerics.automatic_time_step {
+            automatic_time_step(&mesh, &self.bit)
+        } else if self.numerics.max_time_step > mesh.cfl_limit {
             return Err(Error::TimeStepAboveCfl {
                 requested: self.numerics.max_time_step,
                 limit: mesh.cfl_limit,
             });
-        }
+        } else {
+            self.numerics.max_time_step
+        };
         let sim = Simulation::new(
             mesh,
             self.friction.clone(),
             self.rotation.clone(),
             self.bit.clone(),
-            self.numerics.max_time_step,
+            time_step,
             initial_wob,
         )?;
         let (dt, mesh) = (sim.time_step(), sim.mesh());

@@ -30,6 +30,25 @@ use crate::rotation::{RotationConfig, TopDriveModel, TopDriveState, top_drive_st
 
 /// Fraction of the CFL limit the internal time step never exceeds.
 pub const CFL_SAFETY: f64 = 0.9;
+/// The automatic internal time step [s]: [`CFL_SAFETY`] times the CFL limit of `mesh`;
+/// with the bit on bottom no more than the bit contact's own limit
+/// ([`BitConfig::stable_time_step`]), and no more than the viscous drag allows (c Δt below
+/// the node mass), both with the same safety. The Karnopp stick test needs nothing
+/// smaller: its reversal test catches a node crossing zero velocity at any step (SPEC §2).
+pub fn automatic_time_step(mesh: &Mesh, bit: &BitConfig) -> f64 {
+    let n = mesh.segments();
+    let contact = match bit.bit_model {
+        BitModel::OnBottom => {
+            bit.stable_time_step(mesh.node_mass[n], mesh.seg_stiffness[n - 1], CFL_SAFETY)
+        }
+        BitModel::Prescribed => f64::INFINITY,
+    };
+    let drag = (mesh.node_mass.iter().zip(&mesh.node_drag))
+        .map(|(m, c)| CFL_SAFETY * m / c)
+        .fold(f64::INFINITY, f64::min);
+    (CFL_SAFETY * mesh.cfl_limit).min(contact).min(drag)
+}
+
 /// Node updates one [`Simulation::advance`] may take (about 7 s at the 150 million node
 /// updates per second `dtd bench` measures): a longer call is refused before it starts, so
 /// no communication step runs unbounded.

@@ -13,7 +13,7 @@ use super::variables::{
 pub const MODEL_IDENTIFIER: &str = "DynamicTorqueDrag";
 /// GUID of this model description; checked at instantiation. Change it whenever the
 /// variables change.
-pub const GUID: &str = "{e2c0274c-a1f3-4ef8-ac7c-497c9d1fb159}";
+pub const GUID: &str = "{6b6eb7e7-326f-4263-9d2a-e041b1f25e10}";
 
 /// Everything `modelDescription.xml` says.
 pub static DESCRIPTION: Description<Values> = Description {

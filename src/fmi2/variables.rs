@@ -947,6 +947,19 @@ pub static BOOLEANS: &[Variable<bool>] = &[
             Ok(())
         }),
     },
+    Variable {
+        name: "automatic_time_step",
+        vr: 302,
+        causality: Causality::Parameter,
+        unit: "",
+        description: "The model chooses the internal time step in place of max_time_step: 0.9 x the CFL limit, and on bottom no more than the bit contact's stability limit (8x fewer steps than 2e-4 s in the paper's case; stable hook loads within 0.15 %, see docs/speed.md); false = max_time_step",
+        range: None,
+        get: |v| v.config.numerics.automatic_time_step,
+        set: Some(|v, x| {
+            v.config.numerics.automatic_time_step = x;
+            Ok(())
+        }),
+    },
 ];
 
 fn optional_path(p: &Option<PathBuf>) -> String {
