@@ -28,6 +28,41 @@ use crate::error::{Error, Result, require_non_negative, require_positive};
 
 /// Gravitational acceleration [m/s²].
 pub const GRAVITY_M_S2: f64 = 9.81;
+
+/// Pascals per psi.
+pub const PA_PER_PSI: f64 = 6894.757;
+
+/// Standpipe pressure rating [Pa]: 7500 psi (51.7 MPa), the working pressure of the
+/// largest rig mud systems (offshore mud pumps, standpipe manifolds and rotary hoses;
+/// land rigs are rated 5000 psi, 34.5 MPa). A computed standpipe pressure above it is
+/// legal (the physics holds) but no rig could pump it: a pump rate or nozzle area in the
+/// wrong unit, say, so it runs with a warning ([`StandpipeWatch`]).
+pub const STANDPIPE_RATING_PA: f64 = 7500.0 * PA_PER_PSI;
+
+/// Watches the standpipe pressure of a run for pressures beyond [`STANDPIPE_RATING_PA`]:
+/// one warning each time it rises above the rating, none while it stays there.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StandpipeWatch {
+    above: bool,
+}
+
+impl StandpipeWatch {
+    /// The warning when `pressure` [Pa] at `time` [s] has just risen above the rating.
+    pub fn observe(&mut self, time: f64, pressure: f64) -> Option<String> {
+        let above = pressure > STANDPIPE_RATING_PA;
+        let rising = above && !self.above;
+        self.above = above;
+        rising.then(|| {
+            format!(
+                "standpipe_pressure = {} Pa ({:.0} psi) at t = {} s: legal but above the {} Pa (7500 psi) rating of the largest rig mud systems, which is suspicious: check pump_rate (m3/s) and bit_nozzle_area (m2); the model runs with it",
+                crate::error::number(pressure),
+                pressure / PA_PER_PSI,
+                crate::error::number(time),
+                crate::error::number(STANDPIPE_RATING_PA),
+            )
+        })
+    }
+}
 /// Reynolds number up to which the flow is laminar.
 const RE_LAMINAR: f64 = 2000.0;
 /// Reynolds number from which the flow is turbulent.

@@ -529,3 +529,38 @@ fn suspicious_values_run_with_a_warning_naming_file_and_line() {
         );
     }
 }
+
+#[test]
+fn a_standpipe_pressure_beyond_any_rig_rating_runs_with_a_warning() {
+    // 0.03 m3/s through 1e-4 m2 of nozzles: the bit alone drops ρ q²/(2 C_d² A²) = 54.8 MPa
+    // (Bourgoyne et al., ch. 4), beyond the 7500 psi (51.7 MPa) of the largest rig mud
+    // systems; through 1e-3 m2 it drops 0.55 MPa and nothing is said.
+    let scenario = |area: f64| {
+        format!(
+            "name = \"x\"\nduration = 0.02\n[model.friction]\nmodel = \"static\"\n[model.fluid]\npump_rate = 0.03\nbit_nozzle_area = {area}\n[hook]\nprofile = \"still\"\n"
+        )
+    };
+    let bit_drop = 1100.0 * 0.03f64.powi(2) / (2.0 * 0.95f64.powi(2) * 1e-8);
+    let (path, stderr) = warned("run", &scenario(1e-4), "standpipe");
+    let prefix = format!("dtd: warning: {}: standpipe_pressure = ", path.display());
+    let line = stderr
+        .lines()
+        .find(|l| l.starts_with(&prefix))
+        .unwrap_or_else(|| panic!("{stderr}"));
+    assert!(
+        line.contains("above the 5.171e7 Pa (7500 psi) rating"),
+        "{line}"
+    );
+    let shown: f64 = line[prefix.len()..]
+        .split(' ')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        shown > bit_drop,
+        "{shown} Pa includes the bit's {bit_drop} Pa"
+    );
+    let (_, stderr) = warned("run", &scenario(1e-3), "standpipe-quiet");
+    assert!(!stderr.contains("standpipe_pressure"), "{stderr}");
+}

@@ -291,7 +291,7 @@ pub unsafe fn fmi2EnterInitializationMode<M: Model>(c: fmi2Component) -> fmi2Sta
 /// The body of `fmi2ExitInitializationMode`.
 pub unsafe fn fmi2ExitInitializationMode<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2ExitInitializationMode", |i| {
-        i.exit_initialization_mode().map(|_| Status::Ok)
+        i.exit_initialization_mode()
     })
 }
 

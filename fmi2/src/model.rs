@@ -81,6 +81,13 @@ pub trait Model: Sized + 'static {
     /// fmi2DoStep: advances the model by `h` seconds with the inputs set.
     fn do_step(&mut self, h: f64) -> Result<(), StepError>;
 
+    /// Legal but suspicious results of the last fmi2ExitInitializationMode or fmi2DoStep
+    /// (a pressure beyond any rig's rating, say): each is logged as a warning line and the
+    /// call returns fmi2Warning. The default: none.
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// fmi2GetFMUstate.
     fn snapshot(&self) -> Self::Snapshot;
 

@@ -187,13 +187,26 @@ impl<M: Model> Slave<M> {
     }
 
     /// fmi2ExitInitializationMode: the model builds itself from its parameters.
-    pub fn exit_initialization_mode(&mut self) -> Result<(), Refusal> {
+    pub fn exit_initialization_mode(&mut self) -> Result<Status, Refusal> {
         self.check(Call::ExitInitializationMode)?;
         self.model
             .initialize()
             .map_err(|e| (Status::Error, format!("invalid parameters: {e}")))?;
         self.phase = Phase::StepComplete;
-        Ok(())
+        Ok(self.log_model_warnings())
+    }
+
+    /// Logs the model's warnings of the call that just completed: fmi2Warning if any.
+    fn log_model_warnings(&mut self) -> Status {
+        let warnings = self.model.take_warnings();
+        for w in &warnings {
+            self.log(Status::Warning, "logStatusWarning", w);
+        }
+        if warnings.is_empty() {
+            Status::Ok
+        } else {
+            Status::Warning
+        }
     }
 
     /// fmi2Terminate.
@@ -355,21 +368,23 @@ impl<M: Model> Slave<M> {
         self.check(Call::DoStep)?;
         if !(h.is_finite() && h > 0.0) {
             return refuse(format!(
-                "communicationStepSize = {h}: must be finite and > 0"
+                "communicationStepSize = {}: must be finite and > 0",
+                h.show()
             ));
         }
         // Masters that accumulate t += h drift off the grid by rounding: accept that.
         let tolerance = 1e-9 * self.time.abs().max(1.0) + 1e-6 * h;
         if !current.is_finite() || (current - self.time).abs() > tolerance {
             return refuse(format!(
-                "currentCommunicationPoint = {current} differs from the FMU's time {} (rollbacks go through fmi2SetFMUstate)",
-                self.time
+                "currentCommunicationPoint = {} differs from the FMU's time {} (rollbacks go through fmi2SetFMUstate)",
+                current.show(),
+                self.time.show()
             ));
         }
         match self.model.do_step(h) {
             Ok(()) => {
                 self.time = current + h;
-                Ok(Status::Ok)
+                Ok(self.log_model_warnings())
             }
             Err(StepError::Refused(message)) => refuse(message),
             Err(StepError::Failed(message)) => {

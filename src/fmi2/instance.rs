@@ -12,6 +12,7 @@ use super::variables::{
     TORQUE_ON_BIT_VR, Values,
 };
 use crate::error::Error;
+use crate::fluid::StandpipeWatch;
 use crate::solver::{Simulation, State, StepInput};
 
 /// What an instance can store and restore besides the time (fmi2GetFMUstate).
@@ -41,6 +42,10 @@ pub struct Instance {
     limits_current: bool,
     /// Whether `values` holds the friction states of the current state.
     states_current: bool,
+    /// Standpipe pressures beyond any rig's rating.
+    standpipe: StandpipeWatch,
+    /// Warnings of the last initialization or step, for the logger.
+    warnings: Vec<String>,
 }
 
 impl Instance {
@@ -60,6 +65,13 @@ impl Instance {
         self.values.friction_states.clear();
         self.limits_current = false;
         self.states_current = false;
+    }
+
+    /// Notes a standpipe pressure beyond the rating in the outputs just published.
+    fn watch_standpipe(&mut self) {
+        let o = &self.values.outputs;
+        self.warnings
+            .extend(self.standpipe.observe(o.time, o.standpipe_pressure));
     }
 
     /// Input derivatives hold for one step only.
@@ -94,6 +106,8 @@ impl fmi2::Model for Instance {
             torque_on_bit_rate: 0.0,
             limits_current: false,
             states_current: false,
+            standpipe: StandpipeWatch::default(),
+            warnings: Vec::new(),
         }
     }
 
@@ -114,6 +128,8 @@ impl fmi2::Model for Instance {
     fn initialize(&mut self) -> Result<(), String> {
         self.build().map_err(|e| e.to_string())?;
         self.hook_offset = self.values.hook_displacement;
+        self.standpipe = StandpipeWatch::default();
+        self.watch_standpipe();
         Ok(())
     }
 
@@ -224,7 +240,13 @@ impl fmi2::Model for Instance {
             });
         }
         self.clear_input_derivatives();
+        self.watch_standpipe();
         Ok(())
+    }
+
+    /// The standpipe pressure's warnings (one each time it rises above the rating).
+    fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
     }
 
     fn snapshot(&self) -> Snapshot {
@@ -253,6 +275,9 @@ impl fmi2::Model for Instance {
         self.values.top_drive_speed = snapshot.top_drive_speed;
         self.values.torque_on_bit = snapshot.torque_on_bit;
         self.clear_input_derivatives();
+        // The restored pressure is where the watch stands; warnings are for rises.
+        let o = &self.values.outputs;
+        let _ = self.standpipe.observe(o.time, o.standpipe_pressure);
         Ok(())
     }
 }

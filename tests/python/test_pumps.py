@@ -61,3 +61,40 @@ def test_rollback_across_a_pump_change(fmu):
     f.freeFMUstate(state)
     f.terminate()
     f.freeInstance()
+
+
+def test_a_standpipe_pressure_beyond_any_rig_rating_runs_with_a_warning(fmu):
+    # 0.03 m3/s through 1e-4 m2 of nozzles: the bit alone drops rho q^2 / (2 Cd^2 A^2) =
+    # 1100 * 0.03^2 / (2 * 0.95^2 * 1e-8) = 54.8 MPa (Bourgoyne et al., ch. 4), beyond the
+    # 7500 psi (51.7 MPa) rating of the largest rig mud systems.
+    bit_drop = 1100 * 0.03**2 / (2 * 0.95**2 * 1e-4**2)
+    messages = Messages()
+    f = fmu.instantiate({"friction_model": "static", "bit_nozzle_area": 1e-4, "pump_rate": 0.03},
+                        callbacks=messages.callbacks)
+    warned = [m for m in messages.lines if "standpipe_pressure = " in m]
+    assert len(warned) == 1 and "above the 5.171e7 Pa (7500 psi) rating" in warned[0], messages.lines
+    spp = f.getReal([fmu.vr("standpipe_pressure")])[0]
+    assert spp > bit_drop > 51.7e6
+    shown = float(warned[0].split("standpipe_pressure = ")[1].split(" Pa")[0])
+    assert abs(shown - spp) <= 1e-3 * spp, (shown, spp)
+    # While it stays above: no new line, fmi2OK; pumps off and on again: one new warning
+    # (fmi2DoStep's status itself: fmpy's doStep drops it).
+    def step(t):
+        return f.fmi2DoStep(f.component, t, 0.01, 1)
+
+    assert step(0.0) == 0
+    f.setReal([fmu.vr("pump_rate")], [0.0])
+    assert step(0.01) == 0
+    f.setReal([fmu.vr("pump_rate")], [0.03])
+    assert step(0.02) == 1  # fmi2Warning
+    assert len([m for m in messages.lines if "standpipe_pressure = " in m]) == 2
+    f.terminate()
+    f.freeInstance()
+    # A rig's pressure (10x the nozzle area: 0.55 MPa at the bit) runs without a warning.
+    quiet = Messages()
+    f = fmu.instantiate({"friction_model": "static", "bit_nozzle_area": 1e-3, "pump_rate": 0.03},
+                        callbacks=quiet.callbacks)
+    assert f.fmi2DoStep(f.component, 0.0, 0.01, 1) == 0
+    assert 0 < f.getReal([fmu.vr("standpipe_pressure")])[0] < 51.7e6
+    assert not [m for m in quiet.lines if "standpipe" in m], quiet.lines
+    f.freeInstance()

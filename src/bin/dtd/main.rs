@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::{Parser, Subcommand};
+use dynamic_torque_drag::fluid::StandpipeWatch;
 use dynamic_torque_drag::kernel::{self, Kernel};
 use dynamic_torque_drag::models::{StaticMode, static_hook_load, static_surface_torque};
 use dynamic_torque_drag::rig::RigFile;
@@ -97,6 +98,17 @@ fn create_dir(out: &Path) -> CliResult {
     Ok(())
 }
 
+/// Prints a warning naming `path` each time the standpipe pressure of `(time, pressure)`
+/// samples rises above any rig's rating.
+fn warn_standpipe(path: &Path, samples: impl IntoIterator<Item = (f64, f64)>) {
+    let mut watch = StandpipeWatch::default();
+    for (time, pressure) in samples {
+        if let Some(w) = watch.observe(time, pressure) {
+            eprintln!("dtd: warning: {}: {w}", path.display());
+        }
+    }
+}
+
 /// Loads a scenario and prints its warnings (legal but suspicious values).
 fn load(path: &Path) -> Result<ScenarioFile, Box<dyn std::error::Error>> {
     let file = ScenarioFile::load(path)?;
@@ -115,6 +127,7 @@ fn run(path: &Path, out: &Path) -> CliResult {
     );
     let started = Instant::now();
     let (series, sim) = file.run(progress(started))?;
+    warn_standpipe(path, series.iter().map(|o| (o.time, o.standpipe_pressure)));
     create_dir(out)?;
     write_series(&out.join("timeseries.csv"), &series)?;
     let profile = sim.profile();
@@ -151,6 +164,9 @@ fn rig(path: &Path, out: &Path) -> CliResult {
     );
     let started = Instant::now();
     let (series, rig) = file.run(progress(started))?;
+    // The rig's pump rate is constant: the standpipe pressure at the end is the run's.
+    let end = rig.string.outputs();
+    warn_standpipe(path, [(end.time, end.standpipe_pressure)]);
     create_dir(out)?;
     write_series(&out.join("timeseries.csv"), &series)?;
     plot::rig(&out.join("rig.png"), name, &series)?;
@@ -259,6 +275,7 @@ fn print_static(path: &Path) -> CliResult {
         torque_on_bit / 1e3
     );
     let h = mesh.hydraulics;
+    warn_standpipe(path, [(0.0, h.standpipe_pressure)]);
     println!(
         "circulation at {:.1} L/s: standpipe {:.1} bar, bottom hole {:.1} bar, bit drop {:.1} bar, pump-open force {:.2} kN",
         h.pump_rate * 1e3,
