@@ -165,12 +165,15 @@ class FmpySlave:
         shutil.rmtree(self.unzipped, ignore_errors=True)
 
 
-def run_fmpy(h, driller, duration, ssp=SSP):
-    """The rig in a plain fmpy master at communication step `h` [s]; returns the recorded
-    series at the communication points, the first row at t = 0."""
+def run_fmpy(h, driller, duration, ssp=SSP, parameters=None):
+    """The rig in a plain fmpy master at communication step `h` [s], with `parameters`
+    ({(component, name): value}) set over the SSP's; returns the recorded series at the
+    communication points, the first row at t = 0."""
     with tempfile.TemporaryDirectory() as folder:
         components, connections = read_ssp(ssp, folder)
         slaves = {name: FmpySlave(folder, c) for name, c in components.items()}
+        for (component, name), value in (parameters or {}).items():
+            slaves[component].set(name, value)
 
         def exchange():
             for a, out, b, inp in connections:

@@ -93,6 +93,30 @@ def test_libcosim_and_fmpy_master_agree(runs, ms):
     assert np.max(np.abs(a[:, 1] - b[:, 1])) < 1e-3 * np.max(np.abs(b[:, 1]))
 
 
+def test_with_mud_damping_20_ms_steps_are_within_1_percent(tmp_path):
+    """What breaks at 20 ms is the paper's undamped string, not the coupling scheme: its
+    contact-free vertical section rings at 2 x 1000 m / c (2.56 Hz), beside the block on its
+    line (2.69 Hz), and the coupling pumps that mode; the line's damping hardly reaches it.
+    A light mud drag on the pipe (20 N.s/m2, 2 % of the section's critical 1e3), in the
+    native run and in the string FMU alike, makes 20 ms steps accurate (docs/rig.md §8)."""
+    drag = 20.0
+    scenario = tmp_path / "pull_stand_damped.toml"
+    text = rig_masters.SCENARIO.read_text()
+    assert "[model.fluid]\n" in text
+    scenario.write_text(text.replace("[model.fluid]\n", f"[model.fluid]\npipe_drag_coefficient = {drag}\n"))
+    native = rig_masters.run_native(scenario)
+    driller = rig_masters.Driller.from_scenario(scenario)
+    series = rig_masters.run_fmpy(
+        0.02,
+        driller,
+        rig_masters.scenario_duration(scenario),
+        parameters={("string", "pipe_drag_coefficient"): drag},
+    )
+    error = rig_masters.hook_load_error(series, native)
+    assert error["samples"] > 2000
+    assert error["max_rel"] < 0.01, error
+
+
 def test_closed_loop_equals_open_loop(runs, tmp_path):
     """The hook trajectory of the coupled libcosim run at 5 ms, replayed through fmpy into a
     lone DynamicTorqueDrag with the same parameters, gives the coupled hook load: the string
