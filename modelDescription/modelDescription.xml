@@ -156,8 +156,8 @@
     <ScalarVariable name="mu_dynamic" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Sliding friction factor; above 1 runs with a warning (at 2 a 90 deg build already multiplies the tension by exp(2 pi/2) = 23)">
       <Real unit="1" min="0" max="2" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="karnopp_velocity" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Karnopp velocity band: |v| below it counts as at rest; at most 0.01 m/s, the slowest real motion (ROP 36 m/h), or sliding nodes would stick">
-      <Real unit="m/s" min="1e-8" max="0.01" start="0.0001"/>
+    <ScalarVariable name="karnopp_velocity" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Karnopp velocity band: |v| below it counts as at rest; above 0.01 m/s, the slowest real motion (ROP 36 m/h), runs with a warning (slow sliding then counts as sticking, as in the wide stick bands of torsional stick-slip studies); at most 1 m/s, a trip's speed">
+      <Real unit="m/s" min="1e-8" max="1" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="shoe_depth" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Casing shoe (MD): cased-hole friction factors above, open-hole below; 0 = no casing, mu_static and mu_dynamic everywhere">
       <Real unit="m" min="0" max="20000" start="0.0"/>

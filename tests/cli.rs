@@ -154,9 +154,10 @@ fn bad_survey_row_names_survey_line_and_column() {
 fn every_shipped_scenario_loads() {
     let mut files = toml_files(&shipped(""));
     files.extend(toml_files(&shipped("calibrated")));
+    files.extend(toml_files(&shipped("rotation")));
     assert!(
-        files.len() >= 13 + 15,
-        "paper and calibrated scenarios: {}",
+        files.len() >= 13 + 15 + 4,
+        "paper, calibrated and rotation scenarios: {}",
         files.len()
     );
     for path in files {

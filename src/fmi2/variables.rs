@@ -101,6 +101,8 @@ pub const PUMP_RATE_VR: u32 = 134;
 /// Value reference of the `hook_velocity` input.
 pub const HOOK_VELOCITY_VR: u32 = 5;
 
+/// Why a Karnopp band wider than the slowest real motion is suspicious.
+const WIDE_KARNOPP_BAND: &str = "a band above 0.01 m/s (ROP 36 m/h) counts slow sliding as sticking";
 /// Why friction factors above 1 are suspicious.
 const FRICTION_ABOVE_1: &str = "steel on casing or rock gives 0.1-0.5; above 1 the string grips the wall harder than it presses on it";
 
@@ -366,8 +368,8 @@ pub static REALS: &[Variable<f64>] = &[
         "karnopp_velocity",
         102,
         "m/s",
-        "Karnopp velocity band: |v| below it counts as at rest; at most 0.01 m/s, the slowest real motion (ROP 36 m/h), or sliding nodes would stick",
-        Range::new(1e-8, 1e-2),
+        "Karnopp velocity band: |v| below it counts as at rest; above 0.01 m/s, the slowest real motion (ROP 36 m/h), runs with a warning (slow sliding then counts as sticking, as in the wide stick bands of torsional stick-slip studies); at most 1 m/s, a trip's speed",
+        Range::new(1e-8, 1.0).suspicious_above(1e-2, WIDE_KARNOPP_BAND),
         |v| v.config.friction.karnopp_velocity
     ),
     real_param!(
