@@ -207,17 +207,17 @@
     <ScalarVariable name="poisson_ratio" valueReference="124" causality="parameter" variability="fixed" initial="exact" description="Poisson ratio of the pipe (below 0.5, the incompressible limit)">
       <Real unit="1" min="0" max="0.49" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="yield_strength" valueReference="126" causality="parameter" variability="fixed" initial="exact" description="Minimum yield strength of the pipe grade (default G-105, 724 MPa; grades E-75 to V-150 span 517-1034 MPa, aluminium pipe about 300 MPa)">
+    <ScalarVariable name="yield_strength" valueReference="126" causality="parameter" variability="fixed" initial="exact" description="Minimum yield strength of the pipe grade (default G-105, 724 MPa; API grades E-75 to V-150 span 517-1034 MPa); from 1e8 Pa, a third of aluminium drill pipe's 300 MPa, the weakest pipe made, to 2e9 Pa, the strongest (maraging) steels">
       <Real declaredType="Pressure" unit="Pa" min="1e8" max="2e9" start="723949485.0"/>
     </ScalarVariable>
     <ScalarVariable name="steel_density" valueReference="125" causality="parameter" variability="fixed" initial="exact" description="Steel density: the string displaces pipe_linear_mass / steel_density of mud per length, tool joints included (buoyancy)">
       <Real unit="kg/m3" min="1000" max="20000" start="7850.0"/>
     </ScalarVariable>
-    <ScalarVariable name="shear_modulus" valueReference="127" causality="parameter" variability="fixed" initial="exact" description="Shear modulus of the pipe; 0 = young_modulus / (2 (1 + poisson_ratio))">
-      <Real declaredType="Pressure" unit="Pa" min="0" max="4e11" start="0.0"/>
+    <ScalarVariable name="shear_modulus" valueReference="127" causality="parameter" variability="fixed" initial="exact" description="Shear modulus of the pipe; 0 = young_modulus / (2 (1 + poisson_ratio)) (steel 7.96e10); otherwise 1e9 to 2e11 Pa: isotropic pipe has E/3 to E/2, so 3.3e9 for the softest young_modulus to 2e11 for the stiffest, composite pipe down to about E/10">
+      <Real declaredType="Pressure" unit="Pa" min="0" max="2e11" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="contact_radius" valueReference="128" causality="parameter" variability="fixed" initial="exact" description="Radius at which the pipe touches the wall (tool-joint OD / 2 where joints touch); 0 = pipe_od / 2">
-      <Real unit="m" min="0" max="1" start="0.0"/>
+    <ScalarVariable name="contact_radius" valueReference="128" causality="parameter" variability="fixed" initial="exact" description="Radius at which the pipe touches the wall (tool-joint OD / 2 where joints touch, 0.084 m for 5-in pipe's 6-5/8-in joints); 0 = pipe_od / 2; at most 0.5 m, half the largest pipe_od">
+      <Real unit="m" min="0" max="0.5" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="hole_diameter" valueReference="130" causality="parameter" variability="fixed" initial="exact" description="Hole diameter (annulus; also the clearance of the buckling check, with or without mud); above every pipe OD">
       <Real unit="m" min="0.05" max="2" start="0.21589999999999998"/>
@@ -240,23 +240,23 @@
     <ScalarVariable name="pipe_drag_coefficient" valueReference="136" causality="parameter" variability="fixed" initial="exact" description="Viscous mud drag on the moving pipe per length and velocity (0 = paper's model; about 1e3 damps the paper's vertical section critically); drag x max_time_step must stay below the linear mass, or one step would reverse a velocity">
       <Real unit="N.s/m2" min="0" max="10000" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="bit_nozzle_area" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="Total flow area of the bit nozzles (0 = no bit pressure drop; bits have 2e-4 to 1.5e-3 m2, 0.3-2.3 in2)">
-      <Real unit="m2" min="0" max="0.01" start="0.0"/>
+    <ScalarVariable name="bit_nozzle_area" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="Total flow area of the bit nozzles (0 = no bit pressure drop; bits have 2e-4 to 1.5e-3 m2, 0.3-2.3 in2); otherwise at least 2e-5 m2 (one 7/32-in nozzle, the smallest made) and at most 5e-3 m2 (six 1-1/4-in nozzles, beyond the largest bits)">
+      <Real unit="m2" min="0" max="0.005" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="top_drive_inertia" valueReference="150" causality="parameter" variability="fixed" initial="exact" description="Rotating inertia of the top drive at the quill (speed_controlled)">
+    <ScalarVariable name="top_drive_inertia" valueReference="150" causality="parameter" variability="fixed" initial="exact" description="Rotating inertia of the top drive at the quill (speed_controlled): motor rotors of 10-30 kg.m2 through gearboxes of 8-10 give 500-3000 kg.m2; at most 1e4, three times the largest; 0 = the top node alone">
       <Real unit="kg.m2" min="0" max="10000" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_loop_p_gain" valueReference="151" causality="parameter" variability="fixed" initial="exact" description="Proportional gain of the top drive's speed loop, in impedance units (5-in pipe: about 300 N.m.s/rad)">
+    <ScalarVariable name="speed_loop_p_gain" valueReference="151" causality="parameter" variability="fixed" initial="exact" description="Proportional gain of the top drive's speed loop, in impedance units: the pipe's torsional impedance J_p sqrt(G rho) is about 300 N.m.s/rad for 5-in pipe, 700 for 6-5/8-in; soft-torque drives match it, stiff drives use 30-100 times it (default 3e4); at most 1e6, over 1000 times the largest pipe's, where a drive is kinematic (the P term is implicit, so any gain is stable)">
       <Real unit="N.m.s/rad" min="0" max="1e6" start="30000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="speed_loop_i_gain" valueReference="152" causality="parameter" variability="fixed" initial="exact" description="Integral gain of the top drive's speed loop">
+    <ScalarVariable name="speed_loop_i_gain" valueReference="152" causality="parameter" variability="fixed" initial="exact" description="Integral gain of the top drive's speed loop: speed_loop_p_gain times the integral corner frequency, 0.5-2 rad/s in drives (default 1 rad/s); at most 1e7, a 10 rad/s corner on the largest proportional gain">
       <Real unit="N.m/rad" min="0" max="1e7" start="30000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="top_drive_torque_limit" valueReference="153" causality="parameter" variability="fixed" initial="exact" description="Largest motor torque of the top drive (speed_controlled)">
-      <Real declaredType="Torque" unit="N.m" min="1" max="1e6" start="60000.0"/>
+    <ScalarVariable name="top_drive_torque_limit" valueReference="153" causality="parameter" variability="fixed" initial="exact" description="Largest motor torque of the top drive (speed_controlled): top drives deliver 30-150 kN.m (250 kN.m to make up joints); 100 N.m (turns no string) to 1e6 N.m (no limit in practice)">
+      <Real declaredType="Torque" unit="N.m" min="100" max="1e6" start="60000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="torsional_damping" valueReference="154" causality="parameter" variability="fixed" initial="exact" description="Viscous moment of the mud on the turning pipe per metre of string and rad/s (0 = none)">
-      <Real unit="N.s/rad" min="0" max="10000" start="0.0"/>
+    <ScalarVariable name="torsional_damping" valueReference="154" causality="parameter" variability="fixed" initial="exact" description="Viscous moment of the mud on the turning pipe per metre of string and rad/s (0 = none): laminar Couette flow of a 20 cP mud between 5-in pipe and an 8.5-in hole gives 1.6e-3; at most 100, and torsional_damping x max_time_step must stay below the pipe's polar inertia per length (0.093 kg.m2/m for 5-in pipe), or one step would reverse a rotation">
+      <Real unit="N.s/rad" min="0" max="100" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="bottom_offset" valueReference="160" causality="parameter" variability="fixed" initial="exact" description="Hole bottom below the bit at the start (bit_model = on_bottom; 0 = on bottom); at most 100 m, three stands: a bit further off bottom is tripping, not drilling">
       <Real unit="m" min="0" max="100" start="0.0"/>

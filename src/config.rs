@@ -193,20 +193,37 @@ impl ModelConfig {
             initial_wob,
         )?;
         let (dt, mesh) = (sim.time_step(), sim.mesh());
-        let worst = mesh
+        let axial = mesh
             .node_drag
             .iter()
             .zip(&mesh.node_mass)
             .map(|(c, m)| c * dt / m)
             .fold(0.0, f64::max);
-        if worst > 1.0 {
-            return Err(Error::param(
+        for (name, value, worst, per_length, motion) in [
+            (
                 "pipe_drag_coefficient",
                 self.fluid.pipe_drag_coefficient,
-                &format!(
-                    "times the time step {dt:e} s must stay below the linear mass (now {worst:.3} times it): one step of the drag alone would reverse a velocity"
-                ),
-            ));
+                axial,
+                "linear mass",
+                "velocity",
+            ),
+            (
+                "torsional_damping",
+                self.rotation.torsional_damping,
+                sim.torsional_drag_ratio(),
+                "polar inertia per length",
+                "rotation",
+            ),
+        ] {
+            if worst > 1.0 {
+                return Err(Error::param(
+                    name,
+                    value,
+                    &format!(
+                        "times the time step {dt:e} s must stay below the {per_length} (now {worst:.3} times it): one step of the drag alone would reverse a {motion}"
+                    ),
+                ));
+            }
         }
         Ok(sim)
     }

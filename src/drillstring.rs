@@ -9,8 +9,8 @@ use crate::error::{Error, Result, require_positive, require_within};
 use crate::integrity::G105_YIELD_STRENGTH_PA;
 use crate::limits::{
     APPARENT_DENSITY_KG_M3, MAX_LINEAR_MASS_KG_M, MAX_MEASURED_DEPTH_M, MAX_PIPE_OD_M,
-    MAX_SECTIONS, MIN_LINEAR_MASS_KG_M, MIN_PIPE_OD_M, MIN_SECTION_LENGTH_M, YOUNG_MODULUS_PA,
-    read_input_file,
+    MAX_SECTIONS, MIN_LINEAR_MASS_KG_M, MIN_PIPE_OD_M, MIN_SECTION_LENGTH_M, SHEAR_MODULUS_PA,
+    YOUNG_MODULUS_PA, read_input_file,
 };
 
 /// Steel Young's modulus used by default [Pa].
@@ -160,7 +160,7 @@ impl Section {
             )?;
         }
         if let Some(g) = self.shear_modulus {
-            require_positive(&name("shear_modulus"), g)?;
+            require_within(&name("shear_modulus"), g, SHEAR_MODULUS_PA, "Pa")?;
         }
         if let Some(r) = self.contact_radius {
             require_within(

@@ -25,6 +25,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_non_negative, require_positive};
+use crate::limits::MIN_NOZZLE_AREA_M2;
 
 /// Gravitational acceleration [m/s²].
 pub const GRAVITY_M_S2: f64 = 9.81;
@@ -147,6 +148,13 @@ impl Fluid {
         require_positive("hole_diameter", self.hole_diameter)?;
         require_non_negative("pipe_drag_coefficient", self.pipe_drag_coefficient)?;
         require_non_negative("bit_nozzle_area", self.bit_nozzle_area)?;
+        if self.bit_nozzle_area > 0.0 && self.bit_nozzle_area < MIN_NOZZLE_AREA_M2 {
+            return Err(Error::param(
+                "bit_nozzle_area",
+                self.bit_nozzle_area,
+                "must be 0 (no bit nozzles) or at least 2e-5 m2 (one 7/32-in nozzle, the smallest made)",
+            ));
+        }
         if !self.annulus_back_pressure.is_finite() {
             return Err(Error::param(
                 "annulus_back_pressure",

@@ -53,6 +53,22 @@ pub const APPARENT_DENSITY_KG_M3: (f64, f64) = (1_000.0, 20_000.0);
 /// Range of Young's modulus [Pa]: composite pipe (about 2e10) to above steel (2.07e11).
 pub const YOUNG_MODULUS_PA: (f64, f64) = (1e10, 4e11);
 
+/// Range of a section's shear modulus when given [Pa]: for isotropic pipe G = E/(2(1+ν)),
+/// between E/3 and E/2 for 0 <= ν < 0.5, so 3.3e9 for the softest Young's modulus (1e10)
+/// to 2e11 for the stiffest (4e11); 1e9 leaves room for composite pipe wound for axial
+/// stiffness (softer in shear, down to about E/10). Steel 7.96e10, aluminium 2.6e10.
+pub const SHEAR_MODULUS_PA: (f64, f64) = (1e9, 2e11);
+
+/// Smallest total flow area of bit nozzles [m²] (0 means no bit): one 7/32-in nozzle, the
+/// smallest size made, has 2.4e-5 m²; with it even 0.2 m³/s of the heaviest mud drops a
+/// finite 2e11 Pa, which the standpipe rating warning then reports.
+pub const MIN_NOZZLE_AREA_M2: f64 = 2e-5;
+
+/// Largest total flow area of bit nozzles [m²]: six 1-1/4-in nozzles (4.7e-3 m², 7.4 in²),
+/// beyond the largest bits (26-in bits with 2-3 in² of nozzles); above it the bit drops
+/// less than a bar even at the largest pump rate.
+pub const MAX_NOZZLE_AREA_M2: f64 = 5e-3;
+
 /// Shortest pipe section [m], below a float sub or a short pup joint (0.3-1 m).
 pub const MIN_SECTION_LENGTH_M: f64 = 0.1;
 

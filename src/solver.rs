@@ -391,6 +391,16 @@ impl Simulation {
         self.dt_max
     }
 
+    /// Largest torsional mud drag × time step / polar inertia over the nodes: above 1, one
+    /// step of the drag alone would reverse a rotation (the drag is explicit).
+    pub fn torsional_drag_ratio(&self) -> f64 {
+        self.node_torsional_drag
+            .iter()
+            .zip(&self.mesh.node_inverse_inertia)
+            .map(|(c, inverse)| c * self.dt_max * inverse)
+            .fold(0.0, f64::max)
+    }
+
     /// Selects the implementation of the Karnopp sweeps, axial and turning (the fast one by
     /// default; all give the same results).
     pub fn set_kernel(&mut self, kernel: Kernel) {

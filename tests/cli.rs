@@ -552,12 +552,7 @@ fn a_standpipe_pressure_beyond_any_rig_rating_runs_with_a_warning() {
         line.contains("above the 5.171e7 Pa (7500 psi) rating"),
         "{line}"
     );
-    let shown: f64 = line[prefix.len()..]
-        .split(' ')
-        .next()
-        .unwrap()
-        .parse()
-        .unwrap();
+    let shown = common::number_after(line, &prefix);
     assert!(
         shown > bit_drop,
         "{shown} Pa includes the bit's {bit_drop} Pa"

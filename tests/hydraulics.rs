@@ -487,3 +487,31 @@ fn pump_profile_interpolates_and_refuses_bad_input() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn nozzle_areas_below_the_smallest_nozzle_are_refused_and_the_smallest_gives_finite_pressures() {
+    // 0 < A < 2e-5 m² (one 7/32-in nozzle) would give a bit drop ρ q²/(2 C_d² A²) without
+    // bound (1e-300 m²: infinite); at 2e-5 m² and the largest pump rate it is finite.
+    let mut c = ModelConfig::default();
+    c.friction.model = FrictionModel::Static;
+    c.fluid.pump_rate = 0.2;
+    c.fluid.bit_nozzle_area = 1e-300;
+    let e = c
+        .build(Path::new("."), 0.0)
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("bit_nozzle_area") && e.contains("2e-5 m2"),
+        "{e}"
+    );
+    c.fluid.bit_nozzle_area = 2e-5;
+    let sim = build(&c, 0.0);
+    let drop = c.fluid.mud_density * 0.04 / (2.0 * 0.95f64.powi(2) * 4e-10);
+    let o = sim.outputs();
+    assert!(
+        (o.bit_pressure_drop - drop).abs() < 1e-9 * drop,
+        "{}",
+        o.bit_pressure_drop
+    );
+    assert!(o.standpipe_pressure.is_finite() && o.hook_load.is_finite());
+}

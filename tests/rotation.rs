@@ -335,3 +335,47 @@ fn rigid_model_turns_as_one_body() {
     );
     assert!(checked > 100);
 }
+
+#[test]
+fn torsional_damping_that_would_reverse_a_rotation_in_one_step_is_refused() {
+    // Explicit drag: one step changes ω by −c Δt ω / I' (I' = ρ J_p, the polar inertia per
+    // length), so c Δt / I' > 1 reverses it. 2-in pipe (OD 50.8 mm, ID 40 mm, 5.5 kg/m:
+    // ρ = 5.5 / A_s, I' = ρ π (OD⁴ − ID⁴)/32 = 3.0e-3 kg·m²/m) at Δt = 2e-4 s: c = 100 gives
+    // 6.6, c = 10 gives 0.66.
+    let mut c = ModelConfig::default();
+    let pipe = &mut c.string.sections[0];
+    (pipe.od, pipe.id, pipe.linear_mass) = (0.0508, 0.04, 5.5);
+    let inertia = 5.5 / (PI / 4.0 * (0.0508f64.powi(2) - 0.04f64.powi(2))) * PI / 32.0
+        * (0.0508f64.powi(4) - 0.04f64.powi(4));
+    c.rotation.torsional_damping = 100.0;
+    let e = c
+        .build(Path::new("."), 0.0)
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("torsional_damping") && e.contains("reverse a rotation"),
+        "{e}"
+    );
+    let ratio = common::number_after(&e, "now ");
+    assert!(
+        (ratio - 100.0 * 2e-4 / inertia).abs() < 2e-3 * ratio,
+        "{ratio}"
+    );
+    c.rotation.torsional_damping = 10.0;
+    assert!(c.build(Path::new("."), 0.0).is_ok());
+}
+
+#[test]
+fn a_shear_modulus_no_isotropic_pipe_has_is_refused_in_the_fmu_words() {
+    // G = E/(2(1+ν)) lies in [E/3, E/2] for 0 <= ν < 0.5: 1e8 Pa is no pipe's.
+    let mut c = ModelConfig::default();
+    c.string.sections[0].shear_modulus = Some(1e8);
+    let e = c
+        .build(Path::new("."), 0.0)
+        .expect_err("refused")
+        .to_string();
+    assert!(
+        e.contains("shear_modulus = 1e8 Pa: outside the valid range [1e9, 2e11] Pa"),
+        "{e}"
+    );
+}

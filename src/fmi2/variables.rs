@@ -13,8 +13,8 @@ use crate::error::Error;
 use crate::friction::{FrictionModel, InitialFriction};
 use crate::limits::{
     APPARENT_DENSITY_KG_M3, MAX_ABS_AZIMUTH_DEG, MAX_CURVATURE_PER_M, MAX_LINEAR_MASS_KG_M,
-    MAX_MEASURED_DEPTH_M, MAX_PIPE_OD_M, MAX_PUMP_RATE_M3_S, MIN_LINEAR_MASS_KG_M, MIN_PIPE_OD_M,
-    YOUNG_MODULUS_PA,
+    MAX_MEASURED_DEPTH_M, MAX_NOZZLE_AREA_M2, MAX_PIPE_OD_M, MAX_PUMP_RATE_M3_S,
+    MIN_LINEAR_MASS_KG_M, MIN_PIPE_OD_M, SHEAR_MODULUS_PA, YOUNG_MODULUS_PA,
 };
 use crate::rotation::TopDriveModel;
 use crate::solver::Outputs;
@@ -507,7 +507,7 @@ pub static REALS: &[Variable<f64>] = &[
         "yield_strength",
         126,
         "Pa",
-        "Minimum yield strength of the pipe grade (default G-105, 724 MPa; grades E-75 to V-150 span 517-1034 MPa, aluminium pipe about 300 MPa)",
+        "Minimum yield strength of the pipe grade (default G-105, 724 MPa; API grades E-75 to V-150 span 517-1034 MPa); from 1e8 Pa, a third of aluminium drill pipe's 300 MPa, the weakest pipe made, to 2e9 Pa, the strongest (maraging) steels",
         Range::new(1e8, 2e9),
         |v| v.config.string.yield_strength
     ),
@@ -524,8 +524,8 @@ pub static REALS: &[Variable<f64>] = &[
         vr: 127,
         causality: Causality::Parameter,
         unit: "Pa",
-        description: "Shear modulus of the pipe; 0 = young_modulus / (2 (1 + poisson_ratio))",
-        range: Some(Range::new(0.0, YOUNG_MODULUS_PA.1)),
+        description: "Shear modulus of the pipe; 0 = young_modulus / (2 (1 + poisson_ratio)) (steel 7.96e10); otherwise 1e9 to 2e11 Pa: isotropic pipe has E/3 to E/2, so 3.3e9 for the softest young_modulus to 2e11 for the stiffest, composite pipe down to about E/10",
+        range: Some(Range::new(0.0, SHEAR_MODULUS_PA.1)),
         get: |v| v.config.string.sections[0].shear_modulus.unwrap_or(0.0),
         set: Some(|v, x| {
             v.config.string.sections[0].shear_modulus = (x > 0.0).then_some(x);
@@ -537,8 +537,8 @@ pub static REALS: &[Variable<f64>] = &[
         vr: 128,
         causality: Causality::Parameter,
         unit: "m",
-        description: "Radius at which the pipe touches the wall (tool-joint OD / 2 where joints touch); 0 = pipe_od / 2",
-        range: Some(Range::new(0.0, MAX_PIPE_OD_M)),
+        description: "Radius at which the pipe touches the wall (tool-joint OD / 2 where joints touch, 0.084 m for 5-in pipe's 6-5/8-in joints); 0 = pipe_od / 2; at most 0.5 m, half the largest pipe_od",
+        range: Some(Range::new(0.0, 0.5 * MAX_PIPE_OD_M)),
         get: |v| v.config.string.sections[0].contact_radius.unwrap_or(0.0),
         set: Some(|v, x| {
             v.config.string.sections[0].contact_radius = (x > 0.0).then_some(x);
@@ -613,15 +613,15 @@ pub static REALS: &[Variable<f64>] = &[
         "bit_nozzle_area",
         137,
         "m2",
-        "Total flow area of the bit nozzles (0 = no bit pressure drop; bits have 2e-4 to 1.5e-3 m2, 0.3-2.3 in2)",
-        Range::new(0.0, 0.01),
+        "Total flow area of the bit nozzles (0 = no bit pressure drop; bits have 2e-4 to 1.5e-3 m2, 0.3-2.3 in2); otherwise at least 2e-5 m2 (one 7/32-in nozzle, the smallest made) and at most 5e-3 m2 (six 1-1/4-in nozzles, beyond the largest bits)",
+        Range::new(0.0, MAX_NOZZLE_AREA_M2),
         |v| v.config.fluid.bit_nozzle_area
     ),
     real_param!(
         "top_drive_inertia",
         150,
         "kg.m2",
-        "Rotating inertia of the top drive at the quill (speed_controlled)",
+        "Rotating inertia of the top drive at the quill (speed_controlled): motor rotors of 10-30 kg.m2 through gearboxes of 8-10 give 500-3000 kg.m2; at most 1e4, three times the largest; 0 = the top node alone",
         Range::new(0.0, 1e4),
         |v| v.config.rotation.top_drive_inertia
     ),
@@ -629,7 +629,7 @@ pub static REALS: &[Variable<f64>] = &[
         "speed_loop_p_gain",
         151,
         "N.m.s/rad",
-        "Proportional gain of the top drive's speed loop, in impedance units (5-in pipe: about 300 N.m.s/rad)",
+        "Proportional gain of the top drive's speed loop, in impedance units: the pipe's torsional impedance J_p sqrt(G rho) is about 300 N.m.s/rad for 5-in pipe, 700 for 6-5/8-in; soft-torque drives match it, stiff drives use 30-100 times it (default 3e4); at most 1e6, over 1000 times the largest pipe's, where a drive is kinematic (the P term is implicit, so any gain is stable)",
         Range::new(0.0, 1e6),
         |v| v.config.rotation.speed_loop_p_gain
     ),
@@ -637,7 +637,7 @@ pub static REALS: &[Variable<f64>] = &[
         "speed_loop_i_gain",
         152,
         "N.m/rad",
-        "Integral gain of the top drive's speed loop",
+        "Integral gain of the top drive's speed loop: speed_loop_p_gain times the integral corner frequency, 0.5-2 rad/s in drives (default 1 rad/s); at most 1e7, a 10 rad/s corner on the largest proportional gain",
         Range::new(0.0, 1e7),
         |v| v.config.rotation.speed_loop_i_gain
     ),
@@ -645,16 +645,16 @@ pub static REALS: &[Variable<f64>] = &[
         "top_drive_torque_limit",
         153,
         "N.m",
-        "Largest motor torque of the top drive (speed_controlled)",
-        Range::new(1.0, 1e6),
+        "Largest motor torque of the top drive (speed_controlled): top drives deliver 30-150 kN.m (250 kN.m to make up joints); 100 N.m (turns no string) to 1e6 N.m (no limit in practice)",
+        Range::new(100.0, 1e6),
         |v| v.config.rotation.top_drive_torque_limit
     ),
     real_param!(
         "torsional_damping",
         154,
         "N.s/rad",
-        "Viscous moment of the mud on the turning pipe per metre of string and rad/s (0 = none)",
-        Range::new(0.0, 1e4),
+        "Viscous moment of the mud on the turning pipe per metre of string and rad/s (0 = none): laminar Couette flow of a 20 cP mud between 5-in pipe and an 8.5-in hole gives 1.6e-3; at most 100, and torsional_damping x max_time_step must stay below the pipe's polar inertia per length (0.093 kg.m2/m for 5-in pipe), or one step would reverse a rotation",
+        Range::new(0.0, 100.0),
         |v| v.config.rotation.torsional_damping
     ),
     real_param!(
