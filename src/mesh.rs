@@ -418,6 +418,32 @@ impl Mesh {
         )
     }
 
+    /// Half the contact force of segment `i` at effective force `force` and velocity `v`:
+    /// its share on either of its nodes [N].
+    #[inline(always)]
+    pub fn half_contact(&self, i: usize, force: f64, v: f64) -> f64 {
+        self.segment_contact(i, force, v) * 0.5 * self.seg_length[i]
+    }
+
+    /// [`Self::half_contact`] of every segment `i` < `out.len()` at `forces[i]` and
+    /// `velocity[i]`, into `out[i]` (one pass that vectorises).
+    pub fn half_contacts(&self, forces: &[f64], velocity: &[f64], out: &mut [f64]) {
+        let n = out.len();
+        let inputs = forces[..n].iter().zip(&velocity[..n]);
+        let curvature = self.seg_curvature[..n]
+            .iter()
+            .zip(&self.seg_weight_curvature[..n]);
+        let weight = self.seg_weight_normal_sq[..n]
+            .iter()
+            .zip(&self.seg_linear_mass[..n]);
+        let segments = (out.iter_mut().zip(inputs))
+            .zip(curvature.zip(weight))
+            .zip(&self.seg_length[..n]);
+        for (((out, (&f, &v)), ((&k, &wk), (&wn, &q))), &length) in segments {
+            *out = contact_force(f, k, wk, wn, q, v) * 0.5 * length;
+        }
+    }
+
     /// Effective force of segment `i` from the node displacements (Eq. 5 solved for F).
     #[inline(always)]
     pub fn segment_force(&self, i: usize, u_top: f64, u_bottom: f64) -> f64 {

@@ -263,6 +263,9 @@ pub struct Simulation {
     forces: Vec<f64>,
     /// Torque of each segment at the current time [N·m].
     torques: Vec<f64>,
+    /// Work array of the free-node test: the contact share of each segment on the node
+    /// below it, at that node's velocity [N].
+    contact_above: Vec<f64>,
     hook_effective: f64,
     surface_torque: f64,
     /// Outputs at the current time, the string-limit ones not yet computed (NaN, 0).
@@ -359,6 +362,7 @@ impl Simulation {
             },
             forces,
             torques: vec![0.0; n],
+            contact_above: vec![0.0; n],
             surface_torque: 0.0,
             rotation,
             bit,
@@ -373,7 +377,8 @@ impl Simulation {
         };
         for i in 0..=n {
             sim.state.friction_force[i] = direction * sliding_friction(&sim, i, 0.0);
-            if !touches_wall(&sim, i, 0.0) {
+            let (m, forces) = (&sim.mesh, &sim.forces);
+            if !touches_wall(m, forces, i, 0.0, share_above(m, forces, i, 0.0)) {
                 sim.state.node_friction[i] = NodeFriction::Free;
             }
         }
@@ -906,7 +911,8 @@ impl Simulation {
                 let moving = hook.velocity.abs() > 0.0;
                 for i in 0..=n {
                     let axial = node_sliding_friction(self, i, v, |seg| slide(seg).0);
-                    let state = if !touches_wall(self, i, v) {
+                    let (m, f) = (&self.mesh, &self.forces);
+                    let state = if !touches_wall(m, f, i, v, share_above(m, f, i, v)) {
                         NodeFriction::Free
                     } else if rotating && top.speed != 0.0 {
                         NodeFriction::Turning
@@ -936,10 +942,15 @@ impl Simulation {
                 // A node without wall contact is neither stuck nor sliding: the sweeps (and
                 // the fast kernel) leave its state to round-off, so classify it here, once
                 // per communication step.
-                for i in 1..=n {
-                    let v_i = self.state.velocity[i];
-                    if !touches_wall(self, i, v_i) {
-                        self.state.node_friction[i] = NodeFriction::Free;
+                // The half segment above every node first, in a pass that vectorises.
+                let (m, forces, s) = (&self.mesh, &self.forces, &mut self.state);
+                m.half_contacts(forces, &s.velocity[1..], &mut self.contact_above);
+                let nodes = (s.node_friction[1..].iter_mut())
+                    .zip(&s.velocity[1..])
+                    .zip(&self.contact_above);
+                for (i, ((state, &v), &above)) in (1..).zip(nodes) {
+                    if !touches_wall(m, forces, i, v, above) {
+                        *state = NodeFriction::Free;
                     }
                 }
                 let (m, s) = (&self.mesh, &self.state);
@@ -1181,16 +1192,24 @@ fn surface_slide(direction: f64, sliding: f64, v: f64, slip: f64) -> (f64, f64) 
     }
 }
 
+/// [`Mesh::half_contact`] of the segment above node `i` (0 at the hook) [N].
+fn share_above(m: &Mesh, forces: &[f64], i: usize, v: f64) -> f64 {
+    if i > 0 {
+        m.half_contact(i - 1, forces[i - 1], v)
+    } else {
+        0.0
+    }
+}
+
 /// Whether node `i` at velocity `v` touches the wall: [`in_contact`] of its contact force
-/// N, the sum of its adjacent half segments' [N]. The half segment above decides alone
-/// when it already exceeds the threshold (a sum of non-negative shares is no smaller than
-/// either of them, also rounded), so most nodes take one square root, not two.
-fn touches_wall(sim: &Simulation, i: usize, v: f64) -> bool {
-    let m = &sim.mesh;
-    let half = |seg: usize| m.segment_contact(seg, sim.forces[seg], v) * 0.5 * m.seg_length[seg];
+/// N, the sum of its adjacent half segments' [N], with `above` the one above
+/// ([`share_above`] at `v`). That one decides alone when it already exceeds the
+/// threshold (a sum of non-negative shares is no smaller than either of them, also
+/// rounded), so most nodes take one square root, not two.
+fn touches_wall(m: &Mesh, forces: &[f64], i: usize, v: f64, above: f64) -> bool {
     let mass = m.node_mass[i];
-    let above = if i > 0 { half(i - 1) } else { 0.0 };
-    in_contact(above, mass) || (i < m.segments() && in_contact(above + half(i), mass))
+    in_contact(above, mass)
+        || (i < m.segments() && in_contact(above + m.half_contact(i, forces[i], v), mass))
 }
 
 /// Node displacements from segment forces (Eq. 5 integrated from the hook down).
