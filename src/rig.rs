@@ -20,6 +20,7 @@ use std::path::{Path, PathBuf};
 
 use drawworks::model::{HOOK_SPEED_COMMAND_RANGE_M_S, WOB_SETPOINT_RANGE_N};
 use drawworks::{Drawworks, DrawworksConfig, StepInputs};
+use fmi2::Bounded;
 use serde::{Deserialize, Serialize};
 
 use crate::config::ModelConfig;
@@ -139,7 +140,7 @@ impl Driller {
             if !(a.is_finite() && b.is_finite() && a >= 0.0 && b > a) {
                 return Err(Error::param(
                     "brake_released",
-                    format!("[{a}, {b}] (interval {})", i + 1),
+                    format!("[{}, {}] (interval {})", a.show(), b.show(), i + 1),
                     "must be [from >= 0 s, to > from]",
                 ));
             }

@@ -33,6 +33,7 @@
 
 use std::path::{Path, PathBuf};
 
+use fmi2::Bounded;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
@@ -250,7 +251,7 @@ impl PumpProfile {
             return Err(Error::param(
                 "pump.time",
                 w[1],
-                &format!("must increase (follows {})", w[0]),
+                &format!("must increase (follows {})", w[0].show()),
             ));
         }
         Ok(())
@@ -335,7 +336,7 @@ impl RotationProfile {
             return Err(Error::param(
                 "rotation.time",
                 w[1],
-                &format!("must increase (follows {})", w[0]),
+                &format!("must increase (follows {})", w[0].show()),
             ));
         }
         Ok(())

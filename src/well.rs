@@ -17,6 +17,8 @@ use std::path::{Path, PathBuf};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use fmi2::Bounded;
+
 use crate::error::{Error, Result, require_non_negative, require_positive};
 use crate::limits::{
     MAX_ABS_AZIMUTH_DEG, MAX_CURVATURE_PER_M, MAX_MEASURED_DEPTH_M, MAX_SURVEY_STATIONS,
@@ -275,16 +277,19 @@ impl Well {
             if !(0.0..=MAX_MEASURED_DEPTH_M).contains(&md) {
                 return Err(refuse(
                     0,
-                    format!("{md} m is outside 0..={MAX_MEASURED_DEPTH_M} m"),
+                    format!("{} m is outside 0..={MAX_MEASURED_DEPTH_M} m", md.show()),
                 ));
             }
             if !(0.0..=180.0).contains(&inc) {
-                return Err(refuse(1, format!("{inc} is outside 0..=180 deg")));
+                return Err(refuse(1, format!("{} is outside 0..=180 deg", inc.show())));
             }
             if az.abs() > MAX_ABS_AZIMUTH_DEG {
                 return Err(refuse(
                     2,
-                    format!("{az} is outside -{MAX_ABS_AZIMUTH_DEG}..={MAX_ABS_AZIMUTH_DEG} deg"),
+                    format!(
+                        "{} is outside -{MAX_ABS_AZIMUTH_DEG}..={MAX_ABS_AZIMUTH_DEG} deg",
+                        az.show()
+                    ),
                 ));
             }
             let station = Station {

@@ -194,12 +194,18 @@ fn survey_scenario(survey: &str, name: &str) -> String {
 #[test]
 fn absurd_survey_depths_are_refused_before_meshing() {
     // The fuzzer's capacity overflow in Mesh::new, and a depth that would ask for 1e8 nodes.
-    for (md, name) in [("3999999999999999999990", "md-overflow"), ("1e9", "md-1e9")] {
+    for (md, name, shown) in [
+        ("3999999999999999999990", "md-overflow", "4e21 m"),
+        ("1e9", "md-1e9", "1e9 m"),
+        ("1e300", "md-1e300", "1e300 m"),
+    ] {
         let err = survey_scenario(&format!("md,inc,az\n0,0,0\n1000,0,0\n{md},80,200\n"), name);
         assert!(
             err.contains("survey.csv:4") && err.contains("`md`") && err.contains("0..=20000 m"),
             "{err}"
         );
+        // Numbers are shown readably, never as a run of 300 digits.
+        assert!(err.contains(&format!(": {shown} is outside")), "{err}");
     }
 }
 

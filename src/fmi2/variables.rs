@@ -102,7 +102,8 @@ pub const PUMP_RATE_VR: u32 = 134;
 pub const HOOK_VELOCITY_VR: u32 = 5;
 
 /// Why a Karnopp band wider than the slowest real motion is suspicious.
-const WIDE_KARNOPP_BAND: &str = "a band above 0.01 m/s (ROP 36 m/h) counts slow sliding as sticking";
+const WIDE_KARNOPP_BAND: &str =
+    "a band above 0.01 m/s (ROP 36 m/h) counts slow sliding as sticking";
 /// Why friction factors above 1 are suspicious.
 const FRICTION_ABOVE_1: &str = "steel on casing or rock gives 0.1-0.5; above 1 the string grips the wall harder than it presses on it";
 
