@@ -269,7 +269,7 @@ impl Rig {
     pub fn step(&mut self, dt: f64, driller: &DrillerInputs) -> Result<()> {
         let x0 = self.drawworks.outputs().hook_displacement;
         let inputs = StepInputs {
-            hook_load: self.string.outputs().hook_load,
+            hook_load: self.string.outputs_without_limits().hook_load,
             hook_load_rate: 0.0,
             hook_speed_command: driller.hook_speed,
             brake_engaged: driller.brake_engaged,
@@ -295,7 +295,7 @@ impl Rig {
 
     /// The output row now.
     pub fn sample(&self, driller: &DrillerInputs) -> RigSample {
-        let s = self.string.outputs();
+        let s = self.string.outputs_without_limits();
         let d = self.drawworks.outputs();
         RigSample {
             time: d.time,
