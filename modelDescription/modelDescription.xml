@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{6b6eb7e7-326f-4263-9d2a-e041b1f25e10}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{94442326-55de-40f4-9157-c5f6f5f18cee}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -29,6 +29,7 @@
     <Unit name="N.s/rad"><BaseUnit kg="1" m="1" s="-1" rad="-1"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="1"/>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -285,6 +286,12 @@
     <ScalarVariable name="motor_speed" valueReference="168" causality="parameter" variability="fixed" initial="exact" description="Speed of the downhole mud motor relative to the string, added to the string's speed at the bit (150 rpm: a positive-displacement motor at its drilling flow; 0 = no motor); at most 150 rad/s (1430 rpm), beyond turbodrills' 500-1000 rpm">
       <Real declaredType="AngularVelocity" unit="rad/s" min="0" max="150" start="15.707963267948966"/>
     </ScalarVariable>
+    <ScalarVariable name="oscillator_force" valueReference="169" causality="parameter" variability="fixed" initial="exact" description="Amplitude of an oscillating axial force at the bit (an agitator's pressure pulses on the pump-open area; no shock tool), pushing the string's bottom down by oscillator_force sin(2 pi oscillator_frequency t), on bottom only (0 = none); pulses of 2-5 MPa on 0.01-0.02 m2 give 20-100 kN; at most 1000 kN, as wob_threshold">
+      <Real declaredType="Force" unit="N" min="0" max="1e6" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="oscillator_frequency" valueReference="170" causality="parameter" variability="fixed" initial="exact" description="Frequency of the oscillating force at the bit (agitators 5-25 Hz at drilling flow; the paper's vibrating WOB 1-2 Hz); 0.01-100 Hz: above, the 9 m grid (highest axial mode about 180 Hz) no longer resolves it">
+      <Real unit="Hz" min="0.01" max="100" start="1.0"/>
+    </ScalarVariable>
     <ScalarVariable name="segment_length" valueReference="140" causality="parameter" variability="fixed" initial="exact" description="Largest segment length ds, at most a tenth of the well's smallest radius of curvature (a segment turns &lt;= 0.1 rad: its chord is within 0.05 % of the arc) and of the string length (&gt;= 10 segments: the fundamental axial period within 0.1 %)">
       <Real unit="m" min="0.1" max="100" start="9.0"/>
     </ScalarVariable>
@@ -367,9 +374,9 @@
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>
@@ -397,9 +404,9 @@
       <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="93"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="95"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

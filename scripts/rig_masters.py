@@ -9,9 +9,14 @@
 - `run_native`: `dtd rig` on the same scenario, the two models coupled in-process at the
   string's time step: the reference.
 
-The driller (lever and brake over time) comes from the rig scenario's `[driller]` table,
-read here with the same rules as `dtd rig` (`src/rig.rs`, `Driller`): the native-versus-
-master comparison of tests/python/test_rig.py keeps the two equal.
+The driller (lever, brake, the autodriller's WOB set point and the top-drive speed over
+time) comes from the rig scenario's `[driller]` table, read here with the same rules as
+`dtd rig` (`src/rig.rs`, `Driller`): the native-versus-master comparison of
+tests/python/test_rig.py keeps the two equal.
+
+Drilling on bottom (`DRILLING_SSP`, target/fmu/Drilling.ssp, the case of
+`DRILLING_SCENARIO`) runs the same way with `DRILLING_RECORDED`:
+    .venv/bin/python scripts/rig_masters.py --drilling [--out docs/figures/drilling_cosim]
 
 Run as a script to write the co-simulation error table:
     .venv/bin/python scripts/rig_masters.py [--out docs/figures/rig_cosim]
@@ -35,6 +40,8 @@ ROOT = Path(__file__).resolve().parents[1]
 SSP = ROOT / "target" / "fmu" / "Rig.ssp"
 DTD = ROOT / "target" / "release" / "dtd"
 SCENARIO = ROOT / "scenarios" / "rig" / "pull_stand.toml"
+DRILLING_SSP = ROOT / "target" / "fmu" / "Drilling.ssp"
+DRILLING_SCENARIO = ROOT / "scenarios" / "rig" / "autodriller_sliding.toml"
 STEPS_MS = [1, 2, 5, 10, 20]
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -49,6 +56,18 @@ RECORDED = [
     ("drawworks", "fast_line_tension"),
     ("drawworks", "motor_power"),
 ]
+# What a drilling run records (hook load first, as in RECORDED).
+DRILLING_RECORDED = [
+    ("string", "hook_load"),
+    ("drawworks", "surface_wob"),
+    ("string", "wob_downhole"),
+    ("string", "rop"),
+    ("string", "hole_depth"),
+    ("string", "bit_torque"),
+    ("drawworks", "hook_displacement"),
+]
+# Columns of `dtd rig`'s timeseries.csv that differ from the FMU variable: name, factor to SI.
+NATIVE_COLUMNS = {"rop": ("rop_m_h", 1 / 3600)}
 
 
 class RunFailed(Exception):
@@ -59,33 +78,50 @@ class RunFailed(Exception):
         self.time = time
 
 
+def points_at(points, t):
+    """Piecewise-linear `[time, value]` points at `t`, held beyond both ends; 0 if none."""
+    later = [i for i, q in enumerate(points) if q[0] > t]
+    if not later:
+        return points[-1][1] if points else 0.0
+    i = later[0]
+    if i == 0:
+        return points[0][1]
+    (t0, v0), (t1, v1) = points[i - 1], points[i]
+    return v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+
+
 @dataclass
 class Driller:
-    """The driller's lever [time s, speed m/s + down] and the brake-released intervals."""
+    """The driller's lever [time s, speed m/s + down], the brake-released intervals, the
+    autodriller's WOB set point [time s, N] and the top-drive speed [time s, rpm]."""
 
     speed: list = field(default_factory=list)
     brake_released: list = field(default_factory=list)
+    wob_setpoint: list = field(default_factory=list)
+    rotary_speed_rpm: list = field(default_factory=list)
 
     @classmethod
     def from_scenario(cls, path=SCENARIO):
         with open(path, "rb") as f:
             driller = tomllib.load(f).get("driller", {})
-        return cls(driller.get("speed", []), driller.get("brake_released", []))
+        return cls(*(driller.get(k, []) for k in ["speed", "brake_released", "wob_setpoint", "rotary_speed_rpm"]))
 
     def speed_at(self, t):
         """Linear between the points, held before the first and after the last."""
-        p = self.speed
-        later = [i for i, q in enumerate(p) if q[0] > t]
-        if not later:
-            return p[-1][1] if p else 0.0
-        i = later[0]
-        if i == 0:
-            return p[0][1]
-        (t0, v0), (t1, v1) = p[i - 1], p[i]
-        return v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+        return points_at(self.speed, t)
 
     def brake_engaged_at(self, t):
         return not any(a <= t < b for a, b in self.brake_released)
+
+    def reals_at(self, t):
+        """The Real inputs the driller sets at `t`: (component, variable, value); the WOB
+        set point and the top-drive speed only where the scenario gives them."""
+        reals = [("drawworks", "hook_speed_command", self.speed_at(t))]
+        if self.wob_setpoint:
+            reals.append(("drawworks", "wob_setpoint", points_at(self.wob_setpoint, t)))
+        if self.rotary_speed_rpm:
+            reals.append(("string", "top_drive_speed", points_at(self.rotary_speed_rpm, t) * math.pi / 30))
+        return reals
 
 
 def scenario_duration(path=SCENARIO):
@@ -165,9 +201,9 @@ class FmpySlave:
         shutil.rmtree(self.unzipped, ignore_errors=True)
 
 
-def run_fmpy(h, driller, duration, ssp=SSP, parameters=None):
+def run_fmpy(h, driller, duration, ssp=SSP, parameters=None, recorded=RECORDED):
     """The rig in a plain fmpy master at communication step `h` [s], with `parameters`
-    ({(component, name): value}) set over the SSP's; returns the recorded series at the
+    ({(component, name): value}) set over the SSP's; returns the `recorded` series at the
     communication points, the first row at t = 0."""
     with tempfile.TemporaryDirectory() as folder:
         components, connections = read_ssp(ssp, folder)
@@ -188,25 +224,25 @@ def run_fmpy(h, driller, duration, ssp=SSP, parameters=None):
             s.fmu.exitInitializationMode()
         exchange()
         steps = round(duration / h)
-        rows = [[0.0] + [slaves[c].get(v) for c, v in RECORDED]]
+        rows = [[0.0] + [slaves[c].get(v) for c, v in recorded]]
         for k in range(steps):
             t = k * h
-            dw = slaves["drawworks"]
-            dw.set("hook_speed_command", driller.speed_at(t))
-            dw.set("brake_engaged", driller.brake_engaged_at(t))
+            for c, v, value in driller.reals_at(t):
+                slaves[c].set(v, value)
+            slaves["drawworks"].set("brake_engaged", driller.brake_engaged_at(t))
             try:
                 for s in slaves.values():
                     s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
             except Exception as e:  # fmpy's FMICallException
                 raise RunFailed("fmpy", h, t, e) from e
             exchange()
-            rows.append([(k + 1) * h] + [slaves[c].get(v) for c, v in RECORDED])
+            rows.append([(k + 1) * h] + [slaves[c].get(v) for c, v in recorded])
         for s in slaves.values():
             s.free()
     return np.array(rows)
 
 
-def run_libcosim(h, driller, duration, ssp=SSP):
+def run_libcosim(h, driller, duration, ssp=SSP, recorded=RECORDED):
     """The rig in OSP libcosim, loaded from the SSP file, at step `h` [s]."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimManipulator import CosimManipulator
@@ -225,14 +261,15 @@ def run_libcosim(h, driller, duration, ssp=SSP):
 
     def sample(t):
         return [t] + [
-            observer.last_real_values(index[c], [refs[c][v]])[0] for c, v in RECORDED
+            observer.last_real_values(index[c], [refs[c][v]])[0] for c, v in recorded
         ]
 
     steps = round(duration / h)
     rows = []
     for k in range(steps):
         t = k * h
-        manipulator.slave_real_values(dw, [dw_refs["hook_speed_command"]], [driller.speed_at(t)])
+        for c, v, value in driller.reals_at(t):
+            manipulator.slave_real_values(index[c], [refs[c][v]], [value])
         manipulator.slave_boolean_values(dw, [dw_refs["brake_engaged"]], [driller.brake_engaged_at(t)])
         if not execution.step():
             raise RunFailed("libcosim", h, t, "execution.step() returned false")
@@ -240,8 +277,9 @@ def run_libcosim(h, driller, duration, ssp=SSP):
     return np.array(rows)
 
 
-def run_native(scenario=SCENARIO):
-    """`dtd rig` on the scenario: time and the recorded quantities every output step."""
+def run_native(scenario=SCENARIO, recorded=RECORDED):
+    """`dtd rig` on the scenario: time and the recorded quantities every output step, in
+    SI units."""
     with tempfile.TemporaryDirectory() as out:
         subprocess.run(
             [str(DTD), "rig", str(scenario), "--out", out],
@@ -250,26 +288,28 @@ def run_native(scenario=SCENARIO):
         )
         with open(Path(out) / "timeseries.csv") as f:
             rows = list(csv.DictReader(f))
-    names = ["time"] + [v for _, v in RECORDED]
-    return np.array([[float(r[n]) for n in names] for r in rows])
+    columns = [("time", 1.0)] + [NATIVE_COLUMNS.get(v, (v, 1.0)) for _, v in recorded]
+    return np.array([[float(r[n]) * factor for n, factor in columns] for r in rows])
+
+
+def common_samples(run, native):
+    """Row indices (native, run) of the output times both series have."""
+    index = {round(t * 1e6): j for j, t in enumerate(run[:, 0])}
+    keep = [(i, index[round(t * 1e6)]) for i, t in enumerate(native[:, 0]) if round(t * 1e6) in index]
+    return np.array([i for i, _ in keep]), np.array([j for _, j in keep])
 
 
 def hook_load_error(run, native):
     """Largest and RMS difference of the hook load [N] at the native output times the run
     also has, and the largest relative to the native hook load there [1]."""
-    index = {round(t * 1e6): j for j, t in enumerate(run[:, 0])}
-    keep = [
-        (i, index[round(t * 1e6)])
-        for i, t in enumerate(native[:, 0])
-        if round(t * 1e6) in index
-    ]
-    diff = np.array([run[j, 1] - native[i, 1] for i, j in keep])
-    reference = np.array([native[i, 1] for i, _ in keep])
+    i, j = common_samples(run, native)
+    diff = run[j, 1] - native[i, 1]
+    reference = native[i, 1]
     return {
         "max_abs_N": float(np.max(np.abs(diff))),
         "rms_N": float(math.sqrt(np.mean(diff**2))),
         "max_rel": float(np.max(np.abs(diff) / np.abs(reference))),
-        "samples": len(keep),
+        "samples": len(i),
     }
 
 
@@ -292,10 +332,76 @@ def error_table(steps_ms=STEPS_MS, scenario=SCENARIO):
     return rows, native, runs
 
 
+def drilling_comparison(run, native, settled_from, recorded=DRILLING_RECORDED):
+    """Per recorded quantity: largest and RMS difference of `run` from `native`, the means
+    of both from `settled_from` [s] on, and the tag time (first downhole WOB) of each."""
+    i, j = common_samples(run, native)
+    late = native[i, 0] >= settled_from
+    rows = []
+    for column, (_, name) in enumerate(recorded, start=1):
+        diff = run[j, column] - native[i, column]
+        rows.append({
+            "variable": name,
+            "max_abs": float(np.max(np.abs(diff))),
+            "rms": float(math.sqrt(np.mean(diff**2))),
+            "settled_native": float(np.mean(native[i, column][late])),
+            "settled_run": float(np.mean(run[j, column][late])),
+        })  # fmt: skip
+    wob = [n for _, n in recorded].index("wob_downhole") + 1
+    tags = {
+        "native": float(native[i, 0][np.argmax(native[i, wob] > 0)]),
+        "run": float(native[i, 0][np.argmax(run[j, wob] > 0)]),
+    }
+    return rows, tags
+
+
+def drilling_main(out, h=0.005):
+    """Drilling.ssp in libcosim against `dtd rig` on its scenario: table and figure."""
+    driller, duration = Driller.from_scenario(DRILLING_SCENARIO), scenario_duration(DRILLING_SCENARIO)
+    native = run_native(DRILLING_SCENARIO, DRILLING_RECORDED)
+    run = run_libcosim(h, driller, duration, DRILLING_SSP, DRILLING_RECORDED)
+    rows, tags = drilling_comparison(run, native, duration - 60.0)
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "libcosim_vs_native.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = [("hook_load", "hook load [kN]", 1e-3), ("surface_wob", "WOB [kN]", 1e-3), ("rop", "ROP [m/h]", 3600)]
+    names = [n for _, n in DRILLING_RECORDED]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(10, 9), sharex=True)
+    for ax, (name, label, factor) in zip(axes, panels):
+        shown = [name, "wob_downhole"] if name == "surface_wob" else [name]
+        for n in shown:
+            c = names.index(n) + 1
+            ax.plot(native[:, 0], native[:, c] * factor, "k", lw=2, label=f"{n}, dtd rig (native)")
+            ax.plot(run[:, 0], run[:, c] * factor, lw=0.9, label=f"{n}, libcosim from Drilling.ssp, {h * 1e3:g} ms")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle("Autodriller sliding at 100 kN in the paper's well: libcosim (SSP) against the native rig")
+    fig.tight_layout()
+    fig.savefig(out / "libcosim_vs_native.png", dpi=110)
+    print(f"tag: native {tags['native']:.2f} s, libcosim {tags['run']:.2f} s")
+    print("| variable | native, last 60 s | libcosim, last 60 s | largest difference | RMS difference |")
+    print("|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['variable']} | {r['settled_native']:.6g} | {r['settled_run']:.6g} | {r['max_abs']:.3g} | {r['rms']:.3g} |")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--out", type=Path, default=ROOT / "docs" / "figures" / "rig_cosim")
+    parser.add_argument("--out", type=Path)
+    parser.add_argument("--drilling", action="store_true", help="Drilling.ssp against dtd rig (autodriller sliding)")
     args = parser.parse_args()
+    if args.drilling:
+        drilling_main(args.out or ROOT / "docs" / "figures" / "drilling_cosim")
+        return
+    args.out = args.out or ROOT / "docs" / "figures" / "rig_cosim"
     rows, native, runs = error_table()
     args.out.mkdir(parents=True, exist_ok=True)
     with open(args.out / "hook_load_error.csv", "w", newline="") as f:

@@ -24,6 +24,12 @@
 //! - **Mud motor**: a positive-displacement motor turning at `motor_speed` relative to the
 //!   string (the speed at the drilling flow; the motor's speed drop under torque is not
 //!   modelled).
+//! - **Oscillating force at the bit** (an agitator's pressure pulses on the bit's pump-open
+//!   area, without a shock tool): an axial force `F_o sin(2π f_o t)` pushing the string's
+//!   bottom down, on bottom only; the bit passes it to the rock through the contact. It
+//!   makes the WOB vibrate, as the paper's prescribed `100 + 50 sin(2πt)` kN does, with the
+//!   bit on bottom. A shock tool (a spring that lets the string above move against the
+//!   bit) is not modelled: on a stiff bottom this force hardly moves the string.
 
 use serde::{Deserialize, Serialize};
 
@@ -66,6 +72,10 @@ pub struct BitConfig {
     pub bit_friction: f64,
     /// Mud-motor speed relative to the string [rad/s]; 0 = no motor.
     pub motor_speed: f64,
+    /// Amplitude F_o of the oscillating force at the bit [N]; 0 = none.
+    pub oscillator_force: f64,
+    /// Frequency f_o of the oscillating force at the bit [Hz].
+    pub oscillator_frequency: f64,
 }
 
 /// 150 rpm: a typical positive-displacement motor at its drilling flow [rad/s].
@@ -88,6 +98,8 @@ impl Default for BitConfig {
             cutting_ratio: 0.8,
             bit_friction: 0.5,
             motor_speed: PDM_SPEED_RAD_S,
+            oscillator_force: 0.0,
+            oscillator_frequency: 1.0,
         }
     }
 }
@@ -113,7 +125,15 @@ impl BitConfig {
         require_non_negative("wob_threshold", self.wob_threshold)?;
         require_positive("cutting_ratio", self.cutting_ratio)?;
         require_non_negative("bit_friction", self.bit_friction)?;
-        require_non_negative("motor_speed", self.motor_speed)
+        require_non_negative("motor_speed", self.motor_speed)?;
+        require_non_negative("oscillator_force", self.oscillator_force)?;
+        require_positive("oscillator_frequency", self.oscillator_frequency)
+    }
+
+    /// Downward oscillating force on the string's bottom at time `t` [s] [N]:
+    /// `F_o sin(2π f_o t)`.
+    pub fn oscillator(&self, t: f64) -> f64 {
+        self.oscillator_force * (std::f64::consts::TAU * self.oscillator_frequency * t).sin()
     }
 
     /// The largest time step [s] at which the explicit scheme steps the bit node of mass

@@ -576,7 +576,13 @@ impl Simulation {
                         (wob_at(tau), tob_at(tau), 0.0)
                     };
                     self.state.rotating |= torque_on_bit != 0.0;
-                    let bit_force = self.mesh.bit_force(wob);
+                    let bit_force = if on_bottom {
+                        // The oscillating force pushes the string's bottom over the step.
+                        let t = self.state.time + tau - 0.5 * dt;
+                        self.mesh.bit_force(wob) + self.bit.oscillator(t)
+                    } else {
+                        self.mesh.bit_force(wob)
+                    };
                     let hook = hook_at(tau);
                     if self.state.rotating {
                         // Kinematic: the top's speed over the step (its middle); speed

@@ -472,8 +472,8 @@ fn every_shipped_rig_scenario_loads() {
     }
     assert_eq!(
         files.len(),
-        6,
-        "stand out, stand in, emergency brake, off the slips, autodriller sliding, tag bottom"
+        7,
+        "stand out, stand in, emergency brake, off the slips, autodriller sliding, tag bottom, vibrating WOB"
     );
 }
 

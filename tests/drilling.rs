@@ -379,3 +379,110 @@ fn tagging_bottom_in_the_rig_builds_the_wob_and_the_surface_sees_it() {
         "no motor, no rotation: the bit does not drill"
     );
 }
+
+/// Settled values of `scenarios/rig/vibrating_wob.toml` with the oscillating force at
+/// `force` [N] and the bit's friction `bit_friction`, over the last 60 s (60 whole cycles of
+/// the 1 Hz tool): (mean surface WOB, mean hook load, mean downhole WOB, downhole WOB half
+/// range, mean ROP [m/s]), and the bit.
+fn vibrating(force: f64, bit_friction: f64) -> ([f64; 5], BitConfig, f64) {
+    let mut file = rig_scenario("vibrating_wob.toml");
+    let bit = &mut file.scenario.model.bit;
+    (bit.oscillator_force, bit.bit_friction) = (force, bit_friction);
+    let bit = bit.clone();
+    let lever = file.scenario.driller.speed.last().expect("a lever")[1];
+    let (series, _) = file.run(|_| {}).expect("runs");
+    let settled = file.scenario.duration - 60.0;
+    let late: Vec<&RigSample> = series.iter().filter(|s| s.time > settled).collect();
+    let (lo, hi) = late.iter().fold((f64::MAX, f64::MIN), |(lo, hi), s| {
+        (lo.min(s.wob_downhole), hi.max(s.wob_downhole))
+    });
+    let values = [
+        mean_after(&series, settled, |s| s.surface_wob),
+        mean_after(&series, settled, |s| s.hook_load),
+        mean_after(&series, settled, |s| s.wob_downhole),
+        0.5 * (hi - lo),
+        mean_after(&series, settled, |s| s.rop_m_h) / 3600.0,
+    ];
+    eprintln!(
+        "tool {force} N, mu_b {bit_friction}: surface WOB {:.0} N, hook load {:.0} N, downhole WOB {:.0} ± {:.0} N (min {lo:.0}), ROP {:.2} m/h",
+        values[0],
+        values[1],
+        values[2],
+        values[3],
+        values[4] * 3600.0
+    );
+    (values, bit, lever)
+}
+
+// Compared with: the drilling law at steady state. The hook descends at v, so the bit
+// must drill at v on average; the law is linear in W above W*, so with the bit turning at
+// the constant motor speed Ω the mean downhole WOB is W* + 2π ζ ε a v / Ω (100.4 kN at
+// 36 m/h), however the WOB vibrates, as long as it stays above W* (no bit bounce). That
+// holds without the oscillating force, and with it when the bit has no torque (μ_b = 0):
+// with torque, the motor's reactive torque, rising and falling with the WOB, rocks the
+// string, the bit speed drops when the WOB peaks, and the mean WOB must rise to keep the
+// ROP (asserted as the direction). The bit sees the force whole (the rock, 1e8 N/m, is far
+// stiffer than the string). The driller: on a stiff bottom the force hardly moves the
+// string (0.5 mm at the bit), so without the torque the surface WOB is the still one
+// (within 2 kN); with it the rocking takes axial drag away (combined friction, v/|w|): less
+// surface WOB, more hook load, by more than 20 kN.
+#[test]
+fn vibrating_wob_on_bottom_keeps_the_drilling_laws_mean_and_only_the_rocking_takes_drag_away() {
+    let (still, bit, v) = vibrating(0.0, BitConfig::default().bit_friction);
+    let law_wob = bit.wob_threshold
+        + std::f64::consts::TAU
+            * bit.cutting_ratio
+            * bit.specific_energy
+            * 0.5
+            * bit.bit_diameter
+            * v
+            / bit.motor_speed;
+    let (shaken, _, _) = vibrating(50e3, BitConfig::default().bit_friction);
+    let (no_torque, _, _) = vibrating(50e3, 0.0);
+    for (name, [_, _, wob, half_range, rop]) in [
+        ("still", still),
+        ("shaken", shaken),
+        ("no torque", no_torque),
+    ] {
+        assert!((rop - v).abs() < 0.01 * v, "{name}: ROP {rop} vs hook {v}");
+        assert!(
+            wob - half_range > bit.wob_threshold,
+            "{name}: never below W*"
+        );
+    }
+    assert!(
+        (still[2] - law_wob).abs() < 0.01 * law_wob,
+        "still: {} vs {law_wob}",
+        still[2]
+    );
+    assert!(
+        (no_torque[2] - law_wob).abs() < 0.01 * law_wob,
+        "no torque: {} vs {law_wob}",
+        no_torque[2]
+    );
+    assert!(
+        shaken[2] > law_wob,
+        "the torsional coupling raises the mean WOB"
+    );
+    for [_, _, _, half_range, _] in [shaken, no_torque] {
+        assert!(
+            (half_range - 50e3).abs() < 0.1 * 50e3,
+            "the bit sees the tool"
+        );
+    }
+    assert!(still[3] < 2e3, "without the tool the WOB is steady");
+    assert!(
+        (no_torque[0] - still[0]).abs() < 2e3,
+        "an axial force at a bit on stiff rock takes no drag away: {} vs {}",
+        no_torque[0],
+        still[0]
+    );
+    assert!(
+        shaken[0] < still[0] - 20e3 && shaken[1] > still[1] + 20e3,
+        "the rocking takes drag away: surface WOB {} vs {}, hook load {} vs {}",
+        shaken[0],
+        still[0],
+        shaken[1],
+        still[1]
+    );
+}

@@ -87,6 +87,13 @@ pub const S: Unit = Unit {
     display_units: &[],
 };
 
+/// Unit `Hz`.
+pub const HZ: Unit = Unit {
+    name: "Hz",
+    base_unit: r#"s="-1""#,
+    display_units: &[],
+};
+
 /// Unit `rad/s`.
 pub const RAD_PER_S: Unit = Unit {
     name: "rad/s",

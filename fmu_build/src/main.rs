@@ -4,7 +4,8 @@
 //!   `documentation/index.html` generated from each model's variables table,
 //!   `binaries/linux64/<id>.so`, and the FMU's `resources/`;
 //! - `Rig.ssp`: the system of `rig/` (`SystemStructure.ssd`, its `.ssv` parameter sets)
-//!   with both FMUs in `resources/`.
+//!   with both FMUs in `resources/`; `Drilling.ssp` the same of `rig/drilling/` (the bit
+//!   on bottom, the autodriller).
 
 use std::fs::File;
 use std::io::Write;
@@ -88,7 +89,14 @@ fn build() -> BuildResult<Vec<PathBuf>> {
     for fmu in &fmus {
         written.push(package(fmu, &root, &target, &out_dir)?);
     }
-    written.push(package_ssp(&root, &out_dir, &written)?);
+    let fmu_paths = written.clone();
+    for (folder, name) in SYSTEMS {
+        written.push(package_ssp(
+            &root.join(folder),
+            &out_dir.join(name),
+            &fmu_paths,
+        )?);
+    }
     Ok(written)
 }
 
@@ -137,14 +145,16 @@ fn package(fmu: &Fmu, root: &Path, target: &Path, out_dir: &Path) -> BuildResult
         }
     }
     zip.finish()?;
-    Ok(path)
+    Ok(path.to_path_buf())
 }
 
-/// Writes `target/fmu/Rig.ssp`: `rig/*` at the top, the FMUs in `resources/`.
-fn package_ssp(root: &Path, out_dir: &Path, fmus: &[PathBuf]) -> BuildResult<PathBuf> {
-    let path = out_dir.join("Rig.ssp");
-    let mut zip = zip::ZipWriter::new(File::create(&path)?);
-    for file in files_in(&root.join("rig"))? {
+/// The SSP systems: folder (relative to the workspace root) and the `.ssp` it becomes.
+const SYSTEMS: [(&str, &str); 2] = [("rig", "Rig.ssp"), ("rig/drilling", "Drilling.ssp")];
+
+/// Writes the SSP file `path`: the files of `folder` at the top, the FMUs in `resources/`.
+fn package_ssp(folder: &Path, path: &Path, fmus: &[PathBuf]) -> BuildResult<PathBuf> {
+    let mut zip = zip::ZipWriter::new(File::create(path)?);
+    for file in files_in(folder)? {
         zip.start_file(file_name(&file), options())?;
         zip.write_all(&std::fs::read(&file)?)?;
     }
@@ -156,5 +166,5 @@ fn package_ssp(root: &Path, out_dir: &Path, fmus: &[PathBuf]) -> BuildResult<Pat
         zip.write_all(&std::fs::read(fmu)?)?;
     }
     zip.finish()?;
-    Ok(path)
+    Ok(path.to_path_buf())
 }

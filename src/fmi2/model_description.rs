@@ -13,7 +13,7 @@ use super::variables::{
 pub const MODEL_IDENTIFIER: &str = "DynamicTorqueDrag";
 /// GUID of this model description; checked at instantiation. Change it whenever the
 /// variables change.
-pub const GUID: &str = "{6b6eb7e7-326f-4263-9d2a-e041b1f25e10}";
+pub const GUID: &str = "{94442326-55de-40f4-9157-c5f6f5f18cee}";
 
 /// Everything `modelDescription.xml` says.
 pub static DESCRIPTION: Description<Values> = Description {
@@ -45,6 +45,7 @@ pub static DESCRIPTION: Description<Values> = Description {
         units::N_S_PER_RAD,
         units::N_PER_M,
         units::N_S_PER_M,
+        units::HZ,
         units::ONE,
     ],
     simple_types: &[

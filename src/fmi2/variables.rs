@@ -731,6 +731,22 @@ pub static REALS: &[Variable<f64>] = &[
         |v| v.config.bit.motor_speed
     ),
     real_param!(
+        "oscillator_force",
+        169,
+        "N",
+        "Amplitude of an oscillating axial force at the bit (an agitator's pressure pulses on the pump-open area; no shock tool), pushing the string's bottom down by oscillator_force sin(2 pi oscillator_frequency t), on bottom only (0 = none); pulses of 2-5 MPa on 0.01-0.02 m2 give 20-100 kN; at most 1000 kN, as wob_threshold",
+        Range::new(0.0, 1e6),
+        |v| v.config.bit.oscillator_force
+    ),
+    real_param!(
+        "oscillator_frequency",
+        170,
+        "Hz",
+        "Frequency of the oscillating force at the bit (agitators 5-25 Hz at drilling flow; the paper's vibrating WOB 1-2 Hz); 0.01-100 Hz: above, the 9 m grid (highest axial mode about 180 Hz) no longer resolves it",
+        Range::new(0.01, 100.0),
+        |v| v.config.bit.oscillator_frequency
+    ),
+    real_param!(
         "segment_length",
         140,
         "m",

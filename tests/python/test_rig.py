@@ -43,10 +43,11 @@ def test_both_fmus_validate():
     assert validate_fmu(str(STRING)) == []
 
 
-def test_rig_ssp_follows_the_ssp_1_0_schema(tmp_path):
+@pytest.mark.parametrize("ssp", [rig_masters.SSP, rig_masters.DRILLING_SSP], ids=["Rig", "Drilling"])
+def test_rig_ssp_follows_the_ssp_1_0_schema(tmp_path, ssp):
     """The schema files are those fmpy ships for SSP 1.0."""
     schema = Path(fmpy.__file__).parent / "ssp" / "schema"
-    with zipfile.ZipFile(rig_masters.SSP) as z:
+    with zipfile.ZipFile(ssp) as z:
         names = z.namelist()
         z.extractall(tmp_path)
     assert {"SystemStructure.ssd", "resources/DynamicTorqueDrag.fmu", "resources/Drawworks.fmu"} <= set(names)
@@ -145,6 +146,30 @@ def test_closed_loop_equals_open_loop(runs, tmp_path):
     alone, closed = np.array(alone), coupled[:, 1]
     assert closed.max() - closed.min() > 30e3, "the stand pull moved the hook load"
     assert np.max(np.abs(alone - closed) / closed) < 0.005
+
+
+def test_drilling_ssp_in_libcosim_equals_the_native_rig():
+    """Drilling.ssp (the bit on bottom, the autodriller, their Enumerations set through the
+    Integer twins) in OSP libcosim at 5 ms against `dtd rig` on scenarios/rig/
+    autodriller_sliding.toml: the same tag, and over the last 60 s of the 300 s the same
+    settled surface WOB, downhole WOB, hook load and ROP. A twin that did not reach the
+    model would leave the bit prescribed (no tag, no ROP) or the lever in charge (no
+    descent): nothing here would agree."""
+    driller = rig_masters.Driller.from_scenario(rig_masters.DRILLING_SCENARIO)
+    duration = rig_masters.scenario_duration(rig_masters.DRILLING_SCENARIO)
+    native = rig_masters.run_native(rig_masters.DRILLING_SCENARIO, rig_masters.DRILLING_RECORDED)
+    run = rig_masters.run_libcosim(0.005, driller, duration, rig_masters.DRILLING_SSP, rig_masters.DRILLING_RECORDED)
+    rows, tags = rig_masters.drilling_comparison(run, native, duration - 60.0)
+    table = {r["variable"]: r for r in rows}
+    assert 10.0 < tags["native"] < 60.0 and abs(tags["run"] - tags["native"]) <= 0.1, tags
+    for name in ["hook_load", "surface_wob", "wob_downhole", "rop", "bit_torque"]:
+        r = table[name]
+        assert abs(r["settled_run"] / r["settled_native"] - 1) < 2e-3, r
+    surface, downhole = table["surface_wob"]["settled_run"], table["wob_downhole"]["settled_run"]
+    assert abs(surface - 100e3) < 1e3, "the autodriller holds its set point"
+    assert surface - downhole > 20e3, "the drag of the horizontal well takes its share"
+    assert table["wob_downhole"]["rms"] < 1e3 and table["hook_load"]["rms"] < 1e3, table
+    assert abs(table["hole_depth"]["settled_run"] - table["hole_depth"]["settled_native"]) < 1e-3
 
 
 def drawworks_slave(tmp_path, messages):
