@@ -685,11 +685,24 @@ fn segment_pass(mesh: &Mesh, scratch: &mut Scratch, u: &[f64], v: &[f64], forces
     }
 }
 
-/// CPU time this thread has run [s] (Linux: /proc/thread-self/schedstat, in ns), `None`
-/// where it cannot be read: the stable figure for benchmarks on a shared machine, where
-/// wall time also counts the time other processes hold the core.
+/// CPU time this thread has run [s] (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)`, to the
+/// nanosecond), `None` where it cannot be read: the stable figure for benchmarks on a
+/// shared machine, where wall time also counts the time other processes hold the core.
+/// (/proc/thread-self/schedstat, read before, advances only at the scheduler's ticks:
+/// milliseconds off on a short run.)
 pub fn thread_cpu_time() -> Option<f64> {
-    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
-    Some(ns * 1e-9)
+    #[cfg(unix)]
+    {
+        let mut t = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: `t` is a valid, writable timespec; the call only writes it.
+        let status = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
+        (status == 0).then_some(t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9)
+    }
+    #[cfg(not(unix))]
+    {
+        None
+    }
 }

@@ -476,20 +476,37 @@ impl ScenarioFile {
         self.run_with(Kernel::default(), progress)
     }
 
-    /// [`ScenarioFile::run`] with the axial Karnopp sweep `kernel` (benchmarks and the
+    /// [`ScenarioFile::run`] with the Karnopp sweeps `kernel` (benchmarks and the
     /// reference-equality tests).
     pub fn run_with(
         &self,
         kernel: Kernel,
         mut progress: impl FnMut(f64),
     ) -> Result<(Vec<Outputs>, Simulation)> {
+        let mut series = Vec::new();
+        let sim = self.drive(kernel, |sim, k, steps| {
+            series.push(*sim.outputs());
+            if k > 0 && k % (steps / 10).max(1) == 0 {
+                progress(k as f64 / steps as f64);
+            }
+        })?;
+        Ok((series, sim))
+    }
+
+    /// Steps the scenario at its output step with the sweeps `kernel`, calling
+    /// `observe(simulation, k, steps)` at the start (k = 0) and after the k-th of the
+    /// `steps` steps, as a master reads an FMU's outputs; returns the final simulation.
+    pub fn drive(
+        &self,
+        kernel: Kernel,
+        mut observe: impl FnMut(&Simulation, usize, usize),
+    ) -> Result<Simulation> {
         let s = &self.scenario;
         let mut sim = self.build()?;
         sim.set_kernel(kernel);
         let steps = (s.duration / s.output_step).round().max(1.0) as usize;
         let h = s.duration / steps as f64;
-        let mut series = Vec::with_capacity(steps + 1);
-        series.push(*sim.outputs());
+        observe(&sim, 0, steps);
         for k in 0..steps {
             let (t0, t1) = (k as f64 * h, (k + 1) as f64 * h);
             let (u0, u1) = (s.hook.kinematics(t0).0, s.hook.kinematics(t1).0);
@@ -522,12 +539,9 @@ impl ScenarioFile {
                 sim.set_pump_rate(pump.at(t0))?;
             }
             sim.advance(h, &input)?;
-            series.push(*sim.outputs());
-            if (k + 1) % (steps / 10).max(1) == 0 {
-                progress((k + 1) as f64 / steps as f64);
-            }
+            observe(&sim, k + 1, steps);
         }
-        Ok((series, sim))
+        Ok(sim)
     }
 }
 

@@ -566,3 +566,29 @@ fn a_standpipe_pressure_beyond_any_rig_rating_runs_with_a_warning() {
     let (_, stderr) = warned("run", &scenario(1e-3), "standpipe-quiet");
     assert!(!stderr.contains("standpipe_pressure"), "{stderr}");
 }
+
+// Compared with: the issue's list of what `dtd bench` reports (issue 10): every case with
+// every kernel this processor runs, a real-time factor, node-updates per second and the
+// speed-up over the reference, the limit estimate, and the answer on threads. Nothing
+// here depends on the machine's speed.
+#[test]
+fn bench_prints_every_case_with_every_kernel_and_the_limit() {
+    let result = dtd().args(["bench", "--duration", "0.1"]).output().unwrap();
+    assert!(result.status.success(), "{result:?}");
+    let out = String::from_utf8_lossy(&result.stdout);
+    for case in ["axial", "60 rpm", "10 km"] {
+        let rows: Vec<&str> = (out.lines())
+            .filter(|l| l.starts_with("  ") && l.contains(case))
+            .collect();
+        assert!(
+            rows.len() >= 2 && rows.iter().any(|r| r.contains("reference")),
+            "{case}: {out}"
+        );
+        // The reference row carries the estimate [M/s], the fast rows their share of it.
+        for row in &rows[1..] {
+            assert!(row.trim_end().ends_with('%'), "{row}");
+        }
+        assert!(rows.iter().all(|r| r.contains("x (")), "{out}");
+    }
+    assert!(out.contains("threads, 10 km string"), "{out}");
+}

@@ -1,6 +1,7 @@
 //! `dtd`: the command-line tool. Runs a scenario file with the same solver the FMU uses,
 //! writes CSV and PNG results, prints static soft-string loads, and benchmarks the solver.
 
+mod bench;
 mod plot;
 
 use std::path::{Path, PathBuf};
@@ -9,14 +10,9 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand};
 use dynamic_torque_drag::fluid::StandpipeWatch;
-use dynamic_torque_drag::kernel::{self, Kernel};
 use dynamic_torque_drag::models::{StaticMode, static_hook_load, static_surface_torque};
 use dynamic_torque_drag::rig::RigFile;
-use dynamic_torque_drag::scenario::{
-    HookProfile, RotationProfile, Scenario, ScenarioFile, WobProfile,
-};
-use dynamic_torque_drag::solver::CFL_SAFETY;
-use dynamic_torque_drag::{FrictionModel, ModelConfig, Simulation};
+use dynamic_torque_drag::scenario::ScenarioFile;
 
 #[derive(Parser)]
 #[command(
@@ -55,7 +51,8 @@ enum Command {
         /// Scenario TOML file.
         scenario: PathBuf,
     },
-    /// Benchmark: the paper's 60 s trip-out case at Δt = 2e-4 s, Δs = 9 m.
+    /// Benchmark: the paper's trip-out case (Δt = 2e-4 s, Δs = 9 m) axial and turning, and
+    /// a 10 km string, with every kernel, against this machine's limit estimate.
     Bench {
         /// Simulated time [s].
         #[arg(long, default_value_t = 60.0)]
@@ -68,7 +65,7 @@ fn main() -> ExitCode {
         Command::Run { scenario, out } => run(&scenario, &out),
         Command::Rig { scenario, out } => rig(&scenario, &out),
         Command::Static { scenario } => print_static(&scenario),
-        Command::Bench { duration } => bench(duration),
+        Command::Bench { duration } => bench::run(duration),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -286,122 +283,3 @@ fn print_static(path: &Path) -> CliResult {
     );
     Ok(())
 }
-
-/// The paper's trip-out case on `config` (turning at `rpm`, reached at 2 s), run with the
-/// axial sweep `kernel`: (wall time, CPU time of this thread) [s] and the simulation.
-fn bench_case(
-    config: &ModelConfig,
-    rpm: f64,
-    duration: f64,
-    kernel: Kernel,
-) -> Result<(f64, f64, Simulation), Box<dyn std::error::Error>> {
-    let config = config.clone();
-    let file = ScenarioFile {
-        scenario: Scenario {
-            name: "bench".into(),
-            duration,
-            output_step: 0.01,
-            model: config,
-            hook: HookProfile::Trapezoidal {
-                distance: -10.0,
-                start: 5.0f64.min(duration / 4.0),
-                duration: 20.0f64.min(duration / 2.0),
-                ramp_time: 2.0f64.min(duration / 8.0),
-            },
-            wob: WobProfile::default(),
-            pump: None,
-            rotation: (rpm != 0.0).then(|| RotationProfile {
-                time: vec![0.0, 2.0],
-                top_drive_rpm: vec![0.0, rpm],
-                torque_on_bit: Vec::new(),
-            }),
-            input_interpolation: Default::default(),
-        },
-        base: PathBuf::from("."),
-        warnings: Vec::new(),
-    };
-    let (started, cpu) = (Instant::now(), kernel::thread_cpu_time());
-    let (_, sim) = file.run_with(kernel, |_| {})?;
-    let cpu = kernel::thread_cpu_time().zip(cpu).map(|(b, a)| b - a);
-    let wall = started.elapsed().as_secs_f64();
-    Ok((wall, cpu.unwrap_or(wall), sim))
-}
-
-fn bench(duration: f64) -> CliResult {
-    if !(duration.is_finite() && duration > 0.0) {
-        return Err(format!("--duration {duration}: must be a number > 0").into());
-    }
-    println!(
-        "benchmark: the paper's trip-out hook motion, {duration} s simulated (10 km string: at most 4 s), 10 ms communication steps, paper string dt = 2e-4 s, ds = 9 m, one thread"
-    );
-    println!(
-        "real-time factor = simulated / CPU time of the thread (wall time in brackets: it also counts other processes on a shared machine)"
-    );
-    println!(
-        "  {:<44} {:<9} {:>9} {:>18} {:>14} {:>8}",
-        "case", "kernel", "CPU [s]", "real-time factor", "M node-upd/s", "speed-up"
-    );
-    let paper = |model: FrictionModel| {
-        let mut config = ModelConfig::default();
-        config.friction.model = model;
-        config
-    };
-    // 10 km string: the paper's profile (R = 300 m build to 90°) with the kick-off moved
-    // down so that 7 km of horizontal follow, Δs = 1 m, Δt = CFL_SAFETY × the CFL limit.
-    let mut long = paper(FrictionModel::ElasticKarnopp);
-    long.well.total_depth = 10_000.0;
-    long.well.kop_depth = 10_000.0 - 7_000.0 - std::f64::consts::FRAC_PI_2 * 300.0;
-    long.numerics.segment_length = 1.0;
-    long.numerics.max_time_step = CFL_SAFETY * long.mesh(Path::new("."))?.cfl_limit;
-    let long_label = format!(
-        "10 km, 7 km horizontal, ds 1 m, dt {:.0} us",
-        long.numerics.max_time_step * 1e6
-    );
-    for (label, config, rpm, duration) in [
-        (
-            "elastic_karnopp, axial".to_string(),
-            paper(FrictionModel::ElasticKarnopp),
-            0.0,
-            duration,
-        ),
-        (
-            "elastic_karnopp, 60 rpm".to_string(),
-            paper(FrictionModel::ElasticKarnopp),
-            60.0,
-            duration,
-        ),
-        (
-            "elastic_constant (no stick test)".to_string(),
-            paper(FrictionModel::ElasticConstant),
-            0.0,
-            duration,
-        ),
-        (long_label, long, 0.0, duration.min(4.0)),
-    ] {
-        let mut reference_cpu = f64::NAN;
-        for kernel in Kernel::available() {
-            let (wall, cpu, sim) = bench_case(&config, rpm, duration, kernel)?;
-            let steps = (duration / sim.time_step()).ceil();
-            let nodes = sim.mesh().segments() as f64 + 1.0;
-            if kernel == Kernel::Reference {
-                reference_cpu = cpu;
-            }
-            println!(
-                "  {label:<44} {:<9} {cpu:>9.3} {:>8.1}x ({:>6.1}x) {:>14.1} {:>7.2}x",
-                kernel.name(),
-                duration / cpu,
-                duration / wall,
-                steps * nodes / cpu / 1e6,
-                reference_cpu / cpu,
-            );
-        }
-    }
-    println!(
-        "  (the fast kernel covers the axial Karnopp sweep; the other cases run the reference sweep under both names)"
-    );
-    println!("{}", MACHINE_LIMIT);
-    Ok(())
-}
-
-/// The estimate of this machine's limit for the axial Karnopp scheme (docs/speed.md).
-const MACHINE_LIMIT: &str = "limit estimate per node-update (docs/speed.md): ~36 flops + 1 sqrt, ~200 B of array traffic (25 doubles, 60 kB working set at 301 nodes: L2)";
