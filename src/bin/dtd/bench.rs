@@ -28,6 +28,8 @@ struct Cost {
     operations: f64,
     /// Bytes of array traffic.
     bytes: f64,
+    /// Bytes of the arrays it touches (the working set per node).
+    footprint: f64,
 }
 
 /// The axial Karnopp step: segment pass (force, contact, shares) and node pass.
@@ -36,6 +38,7 @@ const AXIAL: Cost = Cost {
     divisions: 0.0,
     operations: 41.0,
     bytes: 200.0,
+    footprint: 152.0,
 };
 
 /// The turning step while the nodes slide (the sliding pass of the two-dimensional law):
@@ -45,6 +48,7 @@ const TURNING: Cost = Cost {
     divisions: 1.0,
     operations: 77.0,
     bytes: 314.0,
+    footprint: 226.0,
 };
 
 /// Throughputs of this processor measured at the start of the run (widest vector unit,
@@ -54,8 +58,8 @@ struct Machine {
     root: f64,
     /// Division.
     division: f64,
-    /// One multiply and one add with a load and a store (two operations).
-    multiply_add: f64,
+    /// One floating-point operation with its operands in registers.
+    operation: f64,
 }
 
 impl Machine {
@@ -75,18 +79,24 @@ impl Machine {
         Machine {
             root: time(&roots, &mut y),
             division: time(&divisions, &mut y),
-            multiply_add: time(&multiply_adds, &mut y),
+            operation: time(&operations, &mut y) / OPERATIONS_PER_ELEMENT,
         }
     }
 
     /// Node-updates per second a sweep of cost `c` whose arrays stream at `bandwidth`
-    /// [B/ns] cannot exceed (a roofline): the slowest of the divider's work (roots and
-    /// divisions share one unit), the other operations (two per `multiply_add`) and the
-    /// memory traffic, each alone.
-    fn limit(&self, c: Cost, bandwidth: f64) -> f64 {
-        let divider = c.roots * self.root + c.divisions * self.division;
-        let operations = 0.5 * c.operations * self.multiply_add;
-        1e9 / divider.max(operations).max(c.bytes / bandwidth)
+    /// [B/ns] cannot much exceed (a roofline): the slowest of the divider's work (roots
+    /// and divisions share one unit), the other operations and the memory traffic, each
+    /// alone.
+    fn limit(&self, c: Cost, bandwidth: f64) -> (f64, &'static str) {
+        let terms = [
+            (c.roots * self.root + c.divisions * self.division, "divider"),
+            (c.operations * self.operation, "operations"),
+            (c.bytes / bandwidth, "memory"),
+        ];
+        let (ns, name) = terms
+            .into_iter()
+            .fold((0.0, ""), |a, b| if b.0 > a.0 { b } else { a });
+        (1e9 / ns, name)
     }
 }
 
@@ -110,13 +120,23 @@ fn divisions(x: &[f64], y: &mut [f64]) {
     }
 }
 
+/// Floating-point operations per element of [`operations`].
+const OPERATIONS_PER_ELEMENT: f64 = 23.0;
+
+/// Eight independent multiply-adds per element, summed: 23 operations on registers per
+/// load and store.
 #[multiversion::multiversion(targets(
     "x86_64+avx512f+avx512vl+avx512dq+avx2+fma",
     "x86_64+avx2+fma"
 ))]
-fn multiply_adds(x: &[f64], y: &mut [f64]) {
+fn operations(x: &[f64], y: &mut [f64]) {
     for (y, x) in y.iter_mut().zip(x) {
-        *y += *x * 1.5;
+        let x = *x;
+        let (a, b) = (x * 1.1 + 0.1, x * 1.2 + 0.2);
+        let (c, d) = (x * 1.3 + 0.3, x * 1.4 + 0.4);
+        let (e, f) = (x * 1.5 + 0.5, x * 1.6 + 0.6);
+        let (g, h) = (x * 1.7 + 0.7, x * 1.8 + 0.8);
+        *y = ((a + b) + (c + d)) + ((e + f) + (g + h));
     }
 }
 
@@ -211,8 +231,8 @@ pub fn run(duration: f64) -> BenchResult<()> {
         "real-time factor = simulated / CPU time of the thread (wall time in brackets: it also counts other processes on a shared machine)"
     );
     println!(
-        "this processor, widest vector unit, per element: square root {:.2} ns, division {:.2} ns, multiply-add {:.2} ns",
-        machine.root, machine.division, machine.multiply_add
+        "this processor, widest vector unit, per element: square root {:.2} ns, division {:.2} ns, other operation {:.3} ns",
+        machine.root, machine.division, machine.operation
     );
     println!(
         "  {:<44} {:<9} {:>8} {:>18} {:>13} {:>8} {:>15}",
@@ -271,7 +291,7 @@ pub fn run(duration: f64) -> BenchResult<()> {
     let mut long_step_cpu = f64::NAN;
     for (label, config, rpm, duration, cost, is_long) in cases {
         let nodes = config.mesh(Path::new("."))?.segments() as f64 + 1.0;
-        let estimate = cost.map(|c| machine.limit(c, bandwidth((c.bytes * nodes) as usize)));
+        let estimate = cost.map(|c| machine.limit(c, bandwidth((c.footprint * nodes) as usize)));
         let mut reference_cpu = f64::NAN;
         for kernel in Kernel::available() {
             let (wall, cpu, sim) = bench_case(&config, rpm, duration, kernel)?;
@@ -281,12 +301,14 @@ pub fn run(duration: f64) -> BenchResult<()> {
                 reference_cpu = cpu;
             }
             let limit = match estimate {
-                Some(e) if kernel == Kernel::Reference => format!("{:.0}", e / 1e6),
-                Some(e) => format!("{:.0} %", 100.0 * rate / e),
+                Some((e, term)) if kernel == Kernel::Reference => {
+                    format!("{:.0} ({term})", e / 1e6)
+                }
+                Some((e, _)) => format!("{:.0} %", 100.0 * rate / e),
                 None => String::new(),
             };
             println!(
-                "  {label:<44} {:<9} {cpu:>8.3} {:>8.1}x ({:>6.1}x) {:>13.1} {:>7.2}x {limit:>15}",
+                "  {label:<44} {:<9} {cpu:>8.3} {:>8.1}x ({:>6.1}x) {:>13.1} {:>7.2}x {limit:>18}",
                 kernel.name(),
                 duration / cpu,
                 duration / wall,
@@ -299,7 +321,7 @@ pub fn run(duration: f64) -> BenchResult<()> {
         }
     }
     println!(
-        "  limit: the estimate for the kernel's work per node-update (docs/speed.md) from the throughputs above and the read bandwidth of its working set; % = the fastest kernels' share of it"
+        "  limit: a roofline for the kernel's work per node-update (docs/speed.md): the slowest of its divider work, its other operations (throughputs above) and its array traffic at the read bandwidth of its working set, each alone; % = each fast kernel's share of it"
     );
     threads(long_step_cpu);
     Ok(())
