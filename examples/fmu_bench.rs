@@ -1,6 +1,6 @@
 //! Speed through the real FMU (issue 10), loaded by the `fmi` crate: the paper's trip-out
-//! case at 10 ms and 1 ms communication steps against the physics alone, all in the same
-//! run, and the cost per `fmi2DoStep` beyond the physics. "Physics alone" is the library
+//! case at 10 ms and 1 ms communication steps, and turning at 60 rpm at 10 ms, against the
+//! physics alone, all in the same run, and the cost per `fmi2DoStep` beyond the physics. "Physics alone" is the library
 //! advancing the same time steps in calls of 1 s, so that its per-call work (outputs,
 //! friction-state classification) is spread over 5000 time steps. Each figure is the
 //! smallest CPU time of the thread over a few repetitions (the machine is shared).
@@ -31,6 +31,13 @@ const HOOK: HookProfile = HookProfile::Trapezoidal {
 const DURATION: f64 = 20.0;
 /// Repetitions of every run; the fastest counts.
 const REPEATS: usize = 3;
+/// Top-drive speed of the turning runs [rpm], reached over the first 2 s.
+const RPM: f64 = 60.0;
+
+/// Top-drive speed at `t` of a run turning at `rpm` [rad/s].
+fn top_drive(rpm: f64, t: f64) -> f64 {
+    rpm * std::f64::consts::TAU / 60.0 * (t / 2.0).min(1.0)
+}
 
 fn cpu() -> f64 {
     thread_cpu_time().expect("/proc/thread-self/schedstat")
@@ -62,8 +69,9 @@ fn outputs(import: &Fmi2Import) -> (Vec<u32>, Vec<u32>, Vec<u32>) {
     found
 }
 
-/// CPU time [s] of [`DURATION`] through the FMU at steps of `h`, reading `reads`.
-fn through_fmu(import: &Fmi2Import, h: f64, reads: Reads) -> f64 {
+/// CPU time [s] of [`DURATION`] through the FMU at steps of `h`, turning at `rpm`,
+/// reading `reads`.
+fn through_fmu(import: &Fmi2Import, h: f64, rpm: f64, reads: Reads) -> f64 {
     let vr = |name: &str| {
         let vars = &import.model_description().model_variables.variables;
         vars.iter()
@@ -71,7 +79,11 @@ fn through_fmu(import: &Fmi2Import, h: f64, reads: Reads) -> f64 {
             .expect(name)
             .value_reference
     };
-    let (hook, load) = (vr("hook_displacement"), vr("hook_load"));
+    let (hook, speed, load) = (
+        vr("hook_displacement"),
+        vr("top_drive_speed"),
+        vr("hook_load"),
+    );
     let (reals, booleans, strings) = match reads {
         Reads::HookLoad => (vec![load], Vec::new(), Vec::new()),
         Reads::Everything => outputs(import),
@@ -89,7 +101,8 @@ fn through_fmu(import: &Fmi2Import, h: f64, reads: Reads) -> f64 {
     let started = cpu();
     for k in 0..steps {
         let t = k as f64 * h;
-        cs.set_real(&[hook], &[HOOK.kinematics(t + h).0]).unwrap();
+        let inputs = [HOOK.kinematics(t + h).0, top_drive(rpm, t + h)];
+        cs.set_real(&[hook, speed], &inputs).unwrap();
         cs.do_step(t, h, true).unwrap();
         cs.get_real(&reals, &mut real_values).unwrap();
         if reads == Reads::Everything {
@@ -103,16 +116,19 @@ fn through_fmu(import: &Fmi2Import, h: f64, reads: Reads) -> f64 {
     spent
 }
 
-/// CPU time [s] of the physics alone: the library advancing the same time steps in calls
-/// of 1 s.
-fn physics_alone() -> f64 {
+/// CPU time [s] of the physics alone, turning at `rpm`: the library advancing the same
+/// time steps in calls of 1 s.
+fn physics_alone(rpm: f64) -> f64 {
     let mut sim = ModelConfig::default().build(Path::new("."), 0.0).unwrap();
     let h = 1.0;
     let started = cpu();
     for k in 0..(DURATION / h).round() as usize {
         let t = k as f64 * h;
-        sim.advance(h, &StepInput::ramp_to(HOOK.kinematics(t + h).0, 0.0))
-            .unwrap();
+        let input = StepInput {
+            top_drive_speed: top_drive(rpm, t + h),
+            ..StepInput::ramp_to(HOOK.kinematics(t + h).0, 0.0)
+        };
+        sim.advance(h, &input).unwrap();
     }
     let spent = cpu() - started;
     assert!(sim.outputs().hook_load.is_finite());
@@ -132,22 +148,34 @@ fn main() {
     println!(
         "paper trip out, {DURATION} s simulated, dt 2e-4 s, ds 9 m; CPU time of the thread, fastest of {REPEATS}"
     );
-    let physics = fastest(physics_alone);
-    println!(
-        "  {:<44} {physics:>7.3} s CPU {:>6.0}x real time",
-        "physics alone (library, 1 s calls)",
-        DURATION / physics
-    );
-    for h in [0.01, 0.001] {
-        for (reads, what) in [
-            (Reads::HookLoad, "hook_load read"),
-            (Reads::Everything, "every output read"),
-        ] {
-            let fmu = fastest(|| through_fmu(&import, h, reads));
+    for rpm in [0.0, RPM] {
+        let turning = if rpm == 0.0 {
+            String::new()
+        } else {
+            format!(", {rpm} rpm")
+        };
+        let physics = fastest(|| physics_alone(rpm));
+        println!(
+            "  {:<44} {physics:>7.3} s CPU {:>6.0}x real time",
+            format!("physics alone (library, 1 s calls){turning}"),
+            DURATION / physics
+        );
+        let cases = if rpm == 0.0 {
+            vec![
+                (0.01, Reads::HookLoad, "hook_load read"),
+                (0.01, Reads::Everything, "every output read"),
+                (0.001, Reads::HookLoad, "hook_load read"),
+                (0.001, Reads::Everything, "every output read"),
+            ]
+        } else {
+            vec![(0.01, Reads::HookLoad, "hook_load read")]
+        };
+        for (h, reads, what) in cases {
+            let fmu = fastest(|| through_fmu(&import, h, rpm, reads));
             let steps = DURATION / h;
             println!(
                 "  {:<44} {fmu:>7.3} s CPU {:>6.0}x real time; beyond the physics {:>6.2} us per fmi2DoStep",
-                format!("FMU, {} ms steps, {what}", h * 1e3),
+                format!("FMU, {} ms steps{turning}, {what}", h * 1e3),
                 DURATION / fmu,
                 (fmu - physics) / steps * 1e6
             );
