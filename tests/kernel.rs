@@ -9,7 +9,10 @@ use std::path::Path;
 
 use dynamic_torque_drag::bit::{BitConfig, BitModel};
 use dynamic_torque_drag::friction::{NodeFriction, combined_karnopp, karnopp_friction};
-use dynamic_torque_drag::kernel::{Kernel, combined_update, karnopp_update};
+use dynamic_torque_drag::kernel::{
+    Kernel, Nodes, Scratch, Step, Torsion, combined_update, karnopp_step, karnopp_update,
+};
+use dynamic_torque_drag::mesh::Mesh;
 use dynamic_torque_drag::scenario::ScenarioFile;
 use dynamic_torque_drag::{ModelConfig, Simulation, StepInput};
 
@@ -183,5 +186,92 @@ fn fast_kernel_gives_the_reference_results_drilling_on_bottom_turning() {
         }
         assert_eq!(ref_sim.state(), fast_sim.state(), "{kernel:?}");
         assert_eq!(ref_sim.segment_torques(), fast_sim.segment_torques());
+    }
+}
+
+/// The arrays one turning step writes, from a state of `nodes` nodes.
+#[derive(Debug, Clone, PartialEq)]
+struct TurningState {
+    u: Vec<f64>,
+    v: Vec<f64>,
+    friction_force: Vec<f64>,
+    node_friction: Vec<NodeFriction>,
+    forces: Vec<f64>,
+    theta: Vec<f64>,
+    omega: Vec<f64>,
+    friction_moment: Vec<f64>,
+    torques: Vec<f64>,
+}
+
+impl TurningState {
+    /// At rest but for `turning(i)` [rad/s] and a small axial velocity where it turns.
+    fn new(mesh: &Mesh, turning: impl Fn(usize) -> f64) -> Self {
+        let nodes = mesh.segments() + 1;
+        let omega: Vec<f64> = (0..nodes).map(turning).collect();
+        TurningState {
+            u: (0..nodes).map(|i| 1e-6 * i as f64).collect(),
+            v: omega.iter().map(|w| -1e-3 * w).collect(),
+            friction_force: vec![0.0; nodes],
+            node_friction: vec![NodeFriction::Stick; nodes],
+            forces: vec![0.0; nodes - 1],
+            theta: (0..nodes).map(|i| -1e-3 * i as f64).collect(),
+            omega,
+            friction_moment: vec![0.0; nodes],
+            torques: vec![0.0; nodes - 1],
+        }
+    }
+
+    /// One turning step with `kernel` and `scratch`.
+    fn step(&mut self, kernel: Kernel, mesh: &Mesh, scratch: &mut Scratch) {
+        let damping = vec![0.0; self.u.len()];
+        let nodes = Nodes {
+            displacement: &mut self.u,
+            velocity: &mut self.v,
+            friction_force: &mut self.friction_force,
+            node_friction: &mut self.node_friction,
+            forces: &mut self.forces,
+        };
+        let torsion = Torsion {
+            angle: &mut self.theta,
+            rotary_speed: &mut self.omega,
+            friction_moment: &mut self.friction_moment,
+            torques: &mut self.torques,
+            damping: &damping,
+            torque_on_bit: 500.0,
+        };
+        let step = Step {
+            dt: 2e-4,
+            hook: 0.0,
+            bit_force: -1e4,
+            band: 1e-4,
+        };
+        karnopp_step(kernel, mesh, scratch, nodes, Some(torsion), step);
+    }
+}
+
+// Compared with: the turning kernel's own one-pass form. The two-pass form (the sliding
+// half of the law everywhere, then the whole law where the stick test runs) must give the
+// same bits as the whole law at every node, also where many nodes run the stick test: a
+// fresh scratch runs the one-pass form; after a step on a string turning everywhere
+// (no stick test anywhere) the same scratch runs the two-pass form.
+#[test]
+fn both_passes_of_the_turning_kernel_give_the_same_bits() {
+    let mesh = ModelConfig::default().mesh(Path::new(".")).unwrap();
+    let mixed = TurningState::new(&mesh, |i| if i % 3 == 0 { 0.0 } else { 6.0 });
+    for kernel in Kernel::available().into_iter().skip(1) {
+        let mut one_pass = mixed.clone();
+        one_pass.step(kernel, &mesh, &mut Scratch::new(&mesh));
+        let mut primed = Scratch::new(&mesh);
+        TurningState::new(&mesh, |_| 6.0).step(kernel, &mesh, &mut primed);
+        let mut two_pass = mixed.clone();
+        two_pass.step(kernel, &mesh, &mut primed);
+        assert_eq!(one_pass, two_pass, "{kernel:?}");
+        let sticking = (one_pass.node_friction.iter())
+            .filter(|f| **f == NodeFriction::Stick)
+            .count();
+        assert!(
+            sticking * 8 > mesh.segments(),
+            "{sticking} nodes stick: the second pass has work"
+        );
     }
 }
