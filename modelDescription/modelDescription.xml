@@ -61,20 +61,20 @@
   </TypeDefinitions>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <ScalarVariable name="hook_displacement" valueReference="1" causality="input" variability="continuous" description="Hook displacement, positive down (into the hole), 0 at the start">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="hook_displacement" valueReference="1" causality="input" variability="continuous" description="Hook displacement, positive down (into the hole), 0 at the start; within 20 000 m either way, the deepest supported well">
+      <Real unit="m" min="-20000" max="20000" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wob" valueReference="2" causality="input" variability="continuous" description="Weight on bit (0 = off bottom, negative = pull on a stuck bit); the bit force is -wob">
-      <Real declaredType="Force" unit="N" start="0.0"/>
+    <ScalarVariable name="wob" valueReference="2" causality="input" variability="continuous" description="Weight on bit (0 = off bottom, negative = pull on a stuck bit); the bit force is -wob; within 5 MN either way, beyond the weight of any string and the pull that parts 5-in S-135 pipe (3.1 MN)">
+      <Real declaredType="Force" unit="N" min="-5e6" max="5e6" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="top_drive_speed" valueReference="3" causality="input" variability="continuous" description="Top-drive speed, positive clockwise seen from above: the speed of the top of the string (top_drive_model = kinematic) or the speed set point (speed_controlled)">
-      <Real declaredType="AngularVelocity" unit="rad/s" start="0.0"/>
+    <ScalarVariable name="top_drive_speed" valueReference="3" causality="input" variability="continuous" description="Top-drive speed, positive clockwise seen from above: the speed of the top of the string (top_drive_model = kinematic) or the speed set point (speed_controlled); within 104.7 rad/s (1000 rpm) either way, four times the fastest top drives">
+      <Real declaredType="AngularVelocity" unit="rad/s" min="-104.71975511965977" max="104.71975511965977" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="torque_on_bit" valueReference="4" causality="input" variability="continuous" description="Torque on bit, positive when it resists the drilling rotation (0 = off bottom)">
-      <Real declaredType="Torque" unit="N.m" start="0.0"/>
+    <ScalarVariable name="torque_on_bit" valueReference="4" causality="input" variability="continuous" description="Torque on bit, positive when it resists the drilling rotation (0 = off bottom); within 1e6 N.m either way, twenty times what bits take (some 50 kN.m)">
+      <Real declaredType="Torque" unit="N.m" min="-1e6" max="1e6" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="hook_velocity" valueReference="5" causality="input" variability="continuous" description="Hook velocity, positive down, as the drawworks computes it (used when use_hook_velocity is set)">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="hook_velocity" valueReference="5" causality="input" variability="continuous" description="Hook velocity, positive down, as the drawworks computes it (used when use_hook_velocity is set); within 10 m/s either way, beyond any drawworks (the fastest blocks travel about 2 m/s)">
+      <Real unit="m/s" min="-10" max="10" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="hook_load" valueReference="10" causality="output" variability="continuous" initial="calculated" description="Hook load: real axial force the hook exerts on the string, upward positive">
       <Real declaredType="Force" unit="N"/>

@@ -83,6 +83,21 @@ pub const MAX_SEGMENTS: usize = 100_000;
 /// (two or three triplex pumps give 1 000-1 500 gal/min).
 pub const MAX_PUMP_RATE_M3_S: f64 = 0.2;
 
+/// Largest hook speed [m/s] of a hook profile or the FMU's `hook_velocity`: 10 m/s is
+/// beyond any drawworks (the fastest blocks travel about 2 m/s).
+pub const MAX_HOOK_SPEED_M_S: f64 = 10.0;
+
+/// Largest weight on bit either way [N]: 5 MN is beyond the weight of any string (and the
+/// largest bits are rated some 450 kN) and beyond the pull a stuck bit takes before the
+/// pipe parts (5-in S-135 drill pipe yields at 3.1 MN).
+pub const MAX_WOB_N: f64 = 5e6;
+
+/// Largest top-drive speed either way [rpm]: top drives turn at most about 250 rpm.
+pub const MAX_TOP_DRIVE_RPM: f64 = 1000.0;
+
+/// Largest torque on bit either way [N·m]: bits take at most some 50 kN·m.
+pub const MAX_TORQUE_ON_BIT_N_M: f64 = 1e6;
+
 /// Most output samples of a scenario run (duration / output_step): 80 bytes each, so
 /// 80 MB of time series, e.g. 2.8 h at 0.01 s.
 pub const MAX_OUTPUT_SAMPLES: usize = 1_000_000;

@@ -40,7 +40,10 @@ use serde::{Deserialize, Serialize};
 use crate::config::ModelConfig;
 use crate::error::{Error, Result, require_within};
 use crate::kernel::Kernel;
-use crate::limits::{MAX_OUTPUT_SAMPLES, MAX_PUMP_RATE_M3_S, read_input_file};
+use crate::limits::{
+    MAX_HOOK_SPEED_M_S, MAX_MEASURED_DEPTH_M, MAX_OUTPUT_SAMPLES, MAX_PUMP_RATE_M3_S,
+    MAX_TOP_DRIVE_RPM, MAX_TORQUE_ON_BIT_N_M, MAX_WOB_N, read_input_file,
+};
 use crate::solver::{Outputs, Simulation, StepInput};
 
 /// Simulated time [s]: up to a day.
@@ -48,19 +51,19 @@ const DURATION: (f64, f64) = (1e-3, 86400.0);
 /// Output step [s]: from 10 µs (finer than any co-simulation master) to a minute.
 const OUTPUT_STEP: (f64, f64) = (1e-5, 60.0);
 /// Hook travel [m]: at most the deepest well.
-const HOOK_DISTANCE: (f64, f64) = (-2e4, 2e4);
+const HOOK_DISTANCE: (f64, f64) = (-MAX_MEASURED_DEPTH_M, MAX_MEASURED_DEPTH_M);
 /// Start of the hook motion, times of a pump profile [s].
 const HOOK_START: (f64, f64) = (0.0, 86400.0);
 /// Duration of the hook motion, and its ramps [s].
 const HOOK_DURATION: (f64, f64) = (1e-3, 86400.0);
-/// Hook speed of `constant_rop` [m/s]: 10 m/s is beyond any drawworks.
-const HOOK_ROP: (f64, f64) = (-10.0, 10.0);
-/// WOB mean and amplitude [N]: 5 MN is beyond the weight of any string.
-const WOB: (f64, f64) = (0.0, 5e6);
-/// Top-drive speed of a rotation profile [rpm]: top drives turn at most about 250 rpm.
-pub(crate) const TOP_DRIVE_RPM: (f64, f64) = (-1000.0, 1000.0);
-/// Torque on bit of a rotation profile [N·m]: bits take at most some 50 kN·m.
-const TORQUE_ON_BIT: (f64, f64) = (-1e6, 1e6);
+/// Hook speed of `constant_rop` [m/s].
+const HOOK_ROP: (f64, f64) = (-MAX_HOOK_SPEED_M_S, MAX_HOOK_SPEED_M_S);
+/// WOB mean and amplitude [N].
+const WOB: (f64, f64) = (0.0, MAX_WOB_N);
+/// Top-drive speed of a rotation profile [rpm].
+pub(crate) const TOP_DRIVE_RPM: (f64, f64) = (-MAX_TOP_DRIVE_RPM, MAX_TOP_DRIVE_RPM);
+/// Torque on bit of a rotation profile [N·m].
+const TORQUE_ON_BIT: (f64, f64) = (-MAX_TORQUE_ON_BIT_N_M, MAX_TORQUE_ON_BIT_N_M);
 /// WOB frequency [Hz].
 const WOB_FREQUENCY: (f64, f64) = (0.0, 100.0);
 

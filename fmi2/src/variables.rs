@@ -95,30 +95,3 @@ impl<V> Variable<i32, V> {
 pub fn find<T, V>(table: &'static [Variable<T, V>], vr: u32) -> Option<&'static Variable<T, V>> {
     table.iter().find(|v| v.vr == vr)
 }
-
-/// `v` if finite and > 0, else the refusal naming `name`.
-pub fn positive(name: &str, v: f64) -> Result<f64, String> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("{name} = {}: must be finite and > 0", v.show()))
-    }
-}
-
-/// `v` if finite and >= 0, else the refusal naming `name`.
-pub fn non_negative(name: &str, v: f64) -> Result<f64, String> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("{name} = {}: must be finite and >= 0", v.show()))
-    }
-}
-
-/// `v` if finite, else the refusal naming `name`.
-pub fn finite(name: &str, v: f64) -> Result<f64, String> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{name} = {}: must be finite", v.show()))
-    }
-}

@@ -4,7 +4,6 @@
 
 use std::path::PathBuf;
 
-use fmi2::variables::finite;
 pub use fmi2::{Causality, Range, variables::find};
 
 use crate::bit::BitModel;
@@ -12,11 +11,13 @@ use crate::config::ModelConfig;
 use crate::error::Error;
 use crate::friction::{FrictionModel, InitialFriction};
 use crate::limits::{
-    APPARENT_DENSITY_KG_M3, MAX_ABS_AZIMUTH_DEG, MAX_CURVATURE_PER_M, MAX_LINEAR_MASS_KG_M,
-    MAX_MEASURED_DEPTH_M, MAX_NOZZLE_AREA_M2, MAX_PIPE_OD_M, MAX_PUMP_RATE_M3_S,
-    MIN_LINEAR_MASS_KG_M, MIN_PIPE_OD_M, SHEAR_MODULUS_PA, YOUNG_MODULUS_PA,
+    APPARENT_DENSITY_KG_M3, MAX_ABS_AZIMUTH_DEG, MAX_CURVATURE_PER_M, MAX_HOOK_SPEED_M_S,
+    MAX_LINEAR_MASS_KG_M, MAX_MEASURED_DEPTH_M, MAX_NOZZLE_AREA_M2, MAX_PIPE_OD_M,
+    MAX_PUMP_RATE_M3_S, MAX_TOP_DRIVE_RPM, MAX_TORQUE_ON_BIT_N_M, MAX_WOB_N, MIN_LINEAR_MASS_KG_M,
+    MIN_PIPE_OD_M, SHEAR_MODULUS_PA, YOUNG_MODULUS_PA,
 };
 use crate::rotation::TopDriveModel;
+use crate::scenario::RAD_S_PER_RPM;
 use crate::solver::Outputs;
 
 /// Everything an importer can read or write.
@@ -114,11 +115,11 @@ pub static REALS: &[Variable<f64>] = &[
         vr: 1,
         causality: Causality::Input,
         unit: "m",
-        description: "Hook displacement, positive down (into the hole), 0 at the start",
-        range: None,
+        description: "Hook displacement, positive down (into the hole), 0 at the start; within 20 000 m either way, the deepest supported well",
+        range: Some(Range::new(-MAX_MEASURED_DEPTH_M, MAX_MEASURED_DEPTH_M)),
         get: |v| v.hook_displacement,
         set: Some(|v, x| {
-            v.hook_displacement = finite("hook_displacement", x)?;
+            v.hook_displacement = x;
             Ok(())
         }),
     },
@@ -127,37 +128,40 @@ pub static REALS: &[Variable<f64>] = &[
         vr: 2,
         causality: Causality::Input,
         unit: "N",
-        description: "Weight on bit (0 = off bottom, negative = pull on a stuck bit); the bit force is -wob",
-        range: None,
+        description: "Weight on bit (0 = off bottom, negative = pull on a stuck bit); the bit force is -wob; within 5 MN either way, beyond the weight of any string and the pull that parts 5-in S-135 pipe (3.1 MN)",
+        range: Some(Range::new(-MAX_WOB_N, MAX_WOB_N)),
         get: |v| v.wob,
         set: Some(|v, x| {
-            v.wob = finite("wob", x)?;
+            v.wob = x;
             Ok(())
         }),
     },
     Variable {
         name: "top_drive_speed",
-        range: None,
+        range: Some(Range::new(
+            -MAX_TOP_DRIVE_RPM * RAD_S_PER_RPM,
+            MAX_TOP_DRIVE_RPM * RAD_S_PER_RPM,
+        )),
         vr: TOP_DRIVE_SPEED_VR,
         causality: Causality::Input,
         unit: "rad/s",
-        description: "Top-drive speed, positive clockwise seen from above: the speed of the top of the string (top_drive_model = kinematic) or the speed set point (speed_controlled)",
+        description: "Top-drive speed, positive clockwise seen from above: the speed of the top of the string (top_drive_model = kinematic) or the speed set point (speed_controlled); within 104.7 rad/s (1000 rpm) either way, four times the fastest top drives",
         get: |v| v.top_drive_speed,
         set: Some(|v, x| {
-            v.top_drive_speed = finite("top_drive_speed", x)?;
+            v.top_drive_speed = x;
             Ok(())
         }),
     },
     Variable {
         name: "torque_on_bit",
-        range: None,
+        range: Some(Range::new(-MAX_TORQUE_ON_BIT_N_M, MAX_TORQUE_ON_BIT_N_M)),
         vr: TORQUE_ON_BIT_VR,
         causality: Causality::Input,
         unit: "N.m",
-        description: "Torque on bit, positive when it resists the drilling rotation (0 = off bottom)",
+        description: "Torque on bit, positive when it resists the drilling rotation (0 = off bottom); within 1e6 N.m either way, twenty times what bits take (some 50 kN.m)",
         get: |v| v.torque_on_bit,
         set: Some(|v, x| {
-            v.torque_on_bit = finite("torque_on_bit", x)?;
+            v.torque_on_bit = x;
             Ok(())
         }),
     },
@@ -166,11 +170,11 @@ pub static REALS: &[Variable<f64>] = &[
         vr: HOOK_VELOCITY_VR,
         causality: Causality::Input,
         unit: "m/s",
-        description: "Hook velocity, positive down, as the drawworks computes it (used when use_hook_velocity is set)",
-        range: None,
+        description: "Hook velocity, positive down, as the drawworks computes it (used when use_hook_velocity is set); within 10 m/s either way, beyond any drawworks (the fastest blocks travel about 2 m/s)",
+        range: Some(Range::new(-MAX_HOOK_SPEED_M_S, MAX_HOOK_SPEED_M_S)),
         get: |v| v.hook_velocity,
         set: Some(|v, x| {
-            v.hook_velocity = finite("hook_velocity", x)?;
+            v.hook_velocity = x;
             Ok(())
         }),
     },

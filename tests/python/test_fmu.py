@@ -209,6 +209,32 @@ def test_misuse_is_refused_with_a_message_and_the_instance_survives(unzipped, md
     fmu.freeInstance()
 
 
+def test_every_input_has_a_range_and_values_outside_it_are_refused(unzipped, md):
+    """wob = 1e300 used to be taken: every Real input declares min/max, a value outside (or
+    NaN, inf) is refused naming the input, its value and the range, both ends are taken,
+    and a refused value changes nothing."""
+    messages = Messages()
+    fmu = slave(unzipped, md, messages=messages)
+    start(fmu, md)
+    inputs = [v for v in md.modelVariables if v.causality == "input" and v.type == "Real"]
+    assert {"hook_displacement", "wob", "top_drive_speed", "torque_on_bit", "hook_velocity", "pump_rate"} <= {v.name for v in inputs}
+    for v in inputs:
+        assert v.min is not None and v.max is not None, v.name
+        lo, hi = float(v.min), float(v.max)
+        before = fmu.getReal([v.valueReference])[0]
+        for bad in (float("nan"), float("inf"), -float("inf"), 1e300, hi + 1e-6 * abs(hi), lo - 1e-6 * abs(lo) - 1e-12):
+            refused(lambda: fmu.setReal([v.valueReference], [bad]), messages, f"{v.name} = ")
+            assert "outside the valid range [" in messages.lines[-1], messages.lines[-1]
+            assert fmu.getReal([v.valueReference])[0] == before, (v.name, bad)
+        for end in (lo, hi):
+            fmu.setReal([v.valueReference], [end])
+        fmu.setReal([v.valueReference], [before])
+    loads = run_steps(fmu, md, 10)
+    assert all(math.isfinite(x) for x in loads)
+    fmu.terminate()
+    fmu.freeInstance()
+
+
 def test_resource_survey_gives_the_profile_result(unzipped, md):
     profile = slave(unzipped, md, "profile")
     start(profile, md)
