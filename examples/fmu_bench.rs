@@ -40,7 +40,7 @@ fn top_drive(rpm: f64, t: f64) -> f64 {
 }
 
 fn cpu() -> f64 {
-    thread_cpu_time().expect("/proc/thread-self/schedstat")
+    thread_cpu_time().expect("the thread's CPU time (clock_gettime)")
 }
 
 /// What the master reads after every step.
