@@ -15,8 +15,9 @@ time) comes from the rig scenario's `[driller]` table, read here with the same r
 tests/python/test_rig.py keeps the two equal.
 
 Drilling on bottom (`DRILLING_SSP`, target/fmu/Drilling.ssp, the case of
-`DRILLING_SCENARIO`) runs the same way with `DRILLING_RECORDED`:
-    .venv/bin/python scripts/rig_masters.py --drilling [--out docs/figures/drilling_cosim]
+`DRILLING_SCENARIO`) runs the same way with `DRILLING_RECORDED`; `--rpm` turns the top
+drive (`rotating_drilling_scenario`):
+    .venv/bin/python scripts/rig_masters.py --drilling [--rpm 60] [--out docs/figures/drilling_cosim]
 
 Run as a script to write the co-simulation error table:
     .venv/bin/python scripts/rig_masters.py [--out docs/figures/rig_cosim]
@@ -66,6 +67,17 @@ DRILLING_RECORDED = [
     ("string", "bit_torque"),
     ("drawworks", "hook_displacement"),
 ]
+# The autodriller's ROP limit when the top drive turns [m/s]: 120 m/h, as tests/drilling.rs
+# (at 120 rpm plus the motor's 150 rpm the bit drills 64 m/h at 100 kN, beyond the default
+# 60 m/h, which would hold the surface WOB below its set point).
+ROTATING_ROP_LIMIT = 120.0 / 3600.0
+# The bottom below the bit when the top drive turns [m]: 1.5 m, so that the autodriller's
+# tare (the filtered reading of 10-20 s ago, renewed every 10 s while off bottom) is an
+# off-bottom reading of the turning string when the bit tags (at 45 s). With the sliding
+# case's 0.5 m the turning string, lengthened as rotation takes its drag away, tags at 9 s
+# and the tare held is the reading of t = 10 s, with the bit already on bottom: the surface
+# WOB then reads about 5 kN short (docs/drilling.md).
+ROTATING_BOTTOM_OFFSET = 1.5
 # Columns of `dtd rig`'s timeseries.csv that differ from the FMU variable: name, factor to SI.
 NATIVE_COLUMNS = {"rop": ("rop_m_h", 1 / 3600)}
 
@@ -242,8 +254,9 @@ def run_fmpy(h, driller, duration, ssp=SSP, parameters=None, recorded=RECORDED):
     return np.array(rows)
 
 
-def run_libcosim(h, driller, duration, ssp=SSP, recorded=RECORDED):
-    """The rig in OSP libcosim, loaded from the SSP file, at step `h` [s]."""
+def run_libcosim(h, driller, duration, ssp=SSP, recorded=RECORDED, parameters=None):
+    """The rig in OSP libcosim, loaded from the SSP file, at step `h` [s], with `parameters`
+    ({(component, name): value}) set over the SSP's as libcosim's initial values."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
@@ -258,6 +271,9 @@ def run_libcosim(h, driller, duration, ssp=SSP, recorded=RECORDED):
     manipulator = CosimManipulator.create_override()
     assert execution.add_observer(observer) and execution.add_manipulator(manipulator)
     dw, dw_refs = index["drawworks"], refs["drawworks"]
+    for (component, name), value in (parameters or {}).items():
+        ok = execution.real_initial_value(index[component], refs[component][name], float(value))
+        assert ok, f"libcosim refused the initial value {component}.{name} = {value}"
 
     def sample(t):
         return [t] + [
@@ -332,6 +348,28 @@ def error_table(steps_ms=STEPS_MS, scenario=SCENARIO):
     return rows, native, runs
 
 
+def rotating_drilling_scenario(folder, rpm, rop_limit=ROTATING_ROP_LIMIT, bottom_offset=ROTATING_BOTTOM_OFFSET):
+    """`DRILLING_SCENARIO` with the top drive at `rpm` from t = 0, the autodriller's ROP
+    limit at `rop_limit` [m/s] (as tests/drilling.rs turns it) and the bottom
+    `bottom_offset` [m] below the bit, written into `folder`; returns its path and the
+    Drilling.ssp parameters that differ ({(component, name): value}). The top-drive speed
+    is the driller's, read from the scenario's `[driller]` table by `Driller` and set on the
+    string's `top_drive_speed` input every step, as `dtd rig` does."""
+    text = DRILLING_SCENARIO.read_text()
+    for table in ["[drawworks]", "[driller]", "[model.bit]"]:
+        assert f"\n{table}\n" in text, (DRILLING_SCENARIO, table)
+    assert "\nbottom_offset = " in text, DRILLING_SCENARIO
+    text = text.replace("\n[drawworks]\n", f"\n[drawworks]\nrop_limit = {rop_limit!r}\n")
+    text = text.replace("\n[driller]\n", f"\n[driller]\nrotary_speed_rpm = [[0.0, {float(rpm)!r}]]\n")
+    text = "\n".join(
+        f"bottom_offset = {float(bottom_offset)!r}" if line.startswith("bottom_offset = ") else line
+        for line in text.split("\n")
+    )
+    path = Path(folder) / f"autodriller_rotating_{rpm:g}_rpm.toml"
+    path.write_text(text)
+    return path, {("drawworks", "rop_limit"): rop_limit, ("string", "bottom_offset"): bottom_offset}
+
+
 def drilling_comparison(run, native, settled_from, recorded=DRILLING_RECORDED):
     """Per recorded quantity: largest and RMS difference of `run` from `native`, the means
     of both from `settled_from` [s] on, and the tag time (first downhole WOB) of each."""
@@ -355,11 +393,14 @@ def drilling_comparison(run, native, settled_from, recorded=DRILLING_RECORDED):
     return rows, tags
 
 
-def drilling_main(out, h=0.005):
-    """Drilling.ssp in libcosim against `dtd rig` on its scenario: table and figure."""
-    driller, duration = Driller.from_scenario(DRILLING_SCENARIO), scenario_duration(DRILLING_SCENARIO)
-    native = run_native(DRILLING_SCENARIO, DRILLING_RECORDED)
-    run = run_libcosim(h, driller, duration, DRILLING_SSP, DRILLING_RECORDED)
+def drilling_main(out, rpm=0.0, h=0.005):
+    """Drilling.ssp in libcosim against `dtd rig` on its scenario, the top drive at `rpm`
+    (0: sliding): table and figure."""
+    with tempfile.TemporaryDirectory() as folder:
+        scenario, parameters = rotating_drilling_scenario(folder, rpm) if rpm else (DRILLING_SCENARIO, {})
+        driller, duration = Driller.from_scenario(scenario), scenario_duration(scenario)
+        native = run_native(scenario, DRILLING_RECORDED)
+        run = run_libcosim(h, driller, duration, DRILLING_SSP, DRILLING_RECORDED, parameters)
     rows, tags = drilling_comparison(run, native, duration - 60.0)
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "libcosim_vs_native.csv", "w", newline="") as f:
@@ -383,7 +424,8 @@ def drilling_main(out, h=0.005):
         ax.set_ylabel(label)
         ax.legend(fontsize=8)
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle("Autodriller sliding at 100 kN in the paper's well: libcosim (SSP) against the native rig")
+    how = f"turning at {rpm:g} rpm (ROP limit 120 m/h)" if rpm else "sliding"
+    fig.suptitle(f"Autodriller {how} at 100 kN in the paper's well: libcosim (SSP) against the native rig")
     fig.tight_layout()
     fig.savefig(out / "libcosim_vs_native.png", dpi=110)
     print(f"tag: native {tags['native']:.2f} s, libcosim {tags['run']:.2f} s")
@@ -397,9 +439,11 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", type=Path)
     parser.add_argument("--drilling", action="store_true", help="Drilling.ssp against dtd rig (autodriller sliding)")
+    parser.add_argument("--rpm", type=float, default=0.0, help="with --drilling: the top drive turning at RPM")
     args = parser.parse_args()
     if args.drilling:
-        drilling_main(args.out or ROOT / "docs" / "figures" / "drilling_cosim")
+        default = ROOT / "docs" / "figures" / "drilling_cosim"
+        drilling_main(args.out or (default / f"{args.rpm:g}_rpm" if args.rpm else default), args.rpm)
         return
     args.out = args.out or ROOT / "docs" / "figures" / "rig_cosim"
     rows, native, runs = error_table()

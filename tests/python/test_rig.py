@@ -148,28 +148,77 @@ def test_closed_loop_equals_open_loop(runs, tmp_path):
     assert np.max(np.abs(alone - closed) / closed) < 0.005
 
 
-def test_drilling_ssp_in_libcosim_equals_the_native_rig():
+def drilling_runs(scenario, parameters=None):
+    """`dtd rig` on a drilling scenario and Drilling.ssp in libcosim at 5 ms on the same
+    driller (`parameters` over the SSP's): the comparison table by variable and the tags."""
+    driller = rig_masters.Driller.from_scenario(scenario)
+    duration = rig_masters.scenario_duration(scenario)
+    native = rig_masters.run_native(scenario, rig_masters.DRILLING_RECORDED)
+    run = rig_masters.run_libcosim(
+        0.005, driller, duration, rig_masters.DRILLING_SSP, rig_masters.DRILLING_RECORDED, parameters
+    )
+    rows, tags = rig_masters.drilling_comparison(run, native, duration - 60.0)
+    return {r["variable"]: r for r in rows}, tags
+
+
+@pytest.fixture(scope="module")
+def sliding():
+    return drilling_runs(rig_masters.DRILLING_SCENARIO)
+
+
+# What libcosim must reproduce of the native run, settled (means over the last 60 s): 0.2 %.
+# The co-simulation differs from `dtd rig` only by its coupling (the drawworks reads the
+# hook load one 5 ms step late; both FMUs take the native sub-steps); that shifts the
+# settled values by less than 1e-4 (measured 2e-5 to 8e-5, docs/drilling.md), while what
+# the tests assert of the physics (the drag's share of the WOB, its loss to rotation) is
+# 5-30 % of it.
+SETTLED = ["hook_load", "surface_wob", "wob_downhole", "rop", "bit_torque"]
+
+
+def assert_libcosim_is_the_native_rig(table, tags):
+    assert 10.0 < tags["native"] < 60.0 and abs(tags["run"] - tags["native"]) <= 0.1, tags
+    for name in SETTLED:
+        r = table[name]
+        assert abs(r["settled_run"] / r["settled_native"] - 1) < 2e-3, r
+    assert table["wob_downhole"]["rms"] < 1e3 and table["hook_load"]["rms"] < 1e3, table
+    assert abs(table["hole_depth"]["settled_run"] - table["hole_depth"]["settled_native"]) < 1e-3
+
+
+def test_drilling_ssp_in_libcosim_equals_the_native_rig(sliding):
     """Drilling.ssp (the bit on bottom, the autodriller, their Enumerations set through the
     Integer twins) in OSP libcosim at 5 ms against `dtd rig` on scenarios/rig/
     autodriller_sliding.toml: the same tag, and over the last 60 s of the 300 s the same
     settled surface WOB, downhole WOB, hook load and ROP. A twin that did not reach the
     model would leave the bit prescribed (no tag, no ROP) or the lever in charge (no
     descent): nothing here would agree."""
-    driller = rig_masters.Driller.from_scenario(rig_masters.DRILLING_SCENARIO)
-    duration = rig_masters.scenario_duration(rig_masters.DRILLING_SCENARIO)
-    native = rig_masters.run_native(rig_masters.DRILLING_SCENARIO, rig_masters.DRILLING_RECORDED)
-    run = rig_masters.run_libcosim(0.005, driller, duration, rig_masters.DRILLING_SSP, rig_masters.DRILLING_RECORDED)
-    rows, tags = rig_masters.drilling_comparison(run, native, duration - 60.0)
-    table = {r["variable"]: r for r in rows}
-    assert 10.0 < tags["native"] < 60.0 and abs(tags["run"] - tags["native"]) <= 0.1, tags
-    for name in ["hook_load", "surface_wob", "wob_downhole", "rop", "bit_torque"]:
-        r = table[name]
-        assert abs(r["settled_run"] / r["settled_native"] - 1) < 2e-3, r
+    table, tags = sliding
+    assert_libcosim_is_the_native_rig(table, tags)
     surface, downhole = table["surface_wob"]["settled_run"], table["wob_downhole"]["settled_run"]
     assert abs(surface - 100e3) < 1e3, "the autodriller holds its set point"
     assert surface - downhole > 20e3, "the drag of the horizontal well takes its share"
-    assert table["wob_downhole"]["rms"] < 1e3 and table["hook_load"]["rms"] < 1e3, table
-    assert abs(table["hole_depth"]["settled_run"] - table["hole_depth"]["settled_native"]) < 1e-3
+
+
+@pytest.mark.parametrize("rpm", [60, 120])
+def test_drilling_ssp_turning_in_libcosim_equals_the_native_rig(sliding, tmp_path, rpm):
+    """The autodriller with the top drive turning at 60 and 120 rpm, Drilling.ssp in
+    libcosim against `dtd rig` on the same scenario (autodriller_sliding.toml with
+    `rotary_speed_rpm`, a 120 m/h ROP limit as tests/drilling.rs, and the bottom 1.5 m
+    below the bit so that the tare is an off-bottom reading of the turning string:
+    `rig_masters.rotating_drilling_scenario`): the master sets the string's
+    `top_drive_speed` input from the driller's table every step, as the native rig does,
+    and the ROP limit and bottom offset as initial values over the SSP's. Same tag and
+    settled values as native; and in libcosim too the downhole WOB comes to the surface
+    WOB as rotation takes the axial drag away: less than a tenth of the sliding difference
+    is left (measured 1.2 and 0.7 kN of 26.8 kN: the drag share of a tare taken while the
+    block ran down at the ROP limit, faster than the bit then drills)."""
+    scenario, parameters = rig_masters.rotating_drilling_scenario(tmp_path, rpm)
+    table, tags = drilling_runs(scenario, parameters)
+    assert_libcosim_is_the_native_rig(table, tags)
+    surface, downhole = table["surface_wob"]["settled_run"], table["wob_downhole"]["settled_run"]
+    assert abs(surface - 100e3) < 2e3, "turning, the loop holds the mean within 2 % (tests/drilling.rs)"
+    slid = sliding[0]["surface_wob"]["settled_run"] - sliding[0]["wob_downhole"]["settled_run"]
+    assert abs(surface - downhole) < 0.1 * slid, (surface, downhole, slid)
+    assert table["rop"]["settled_run"] > sliding[0]["rop"]["settled_run"], "more WOB and more bit speed"
 
 
 def drawworks_slave(tmp_path, messages):
