@@ -17,7 +17,7 @@ tests/python/test_rig.py keeps the two equal.
 Drilling on bottom (`DRILLING_SSP`, target/fmu/Drilling.ssp, the case of
 `DRILLING_SCENARIO`) runs the same way with `DRILLING_RECORDED`; `--rpm` turns the top
 drive (`rotating_drilling_scenario`):
-    .venv/bin/python scripts/rig_masters.py --drilling [--rpm 60] [--out docs/figures/drilling_cosim]
+    .venv/bin/python scripts/rig_masters.py --drilling [--rpm 60 | --tag] [--out docs/figures/drilling_cosim]
 
 Run as a script to write the co-simulation error table:
     .venv/bin/python scripts/rig_masters.py [--out docs/figures/rig_cosim]
@@ -43,6 +43,10 @@ DTD = ROOT / "target" / "release" / "dtd"
 SCENARIO = ROOT / "scenarios" / "rig" / "pull_stand.toml"
 DRILLING_SSP = ROOT / "target" / "fmu" / "Drilling.ssp"
 DRILLING_SCENARIO = ROOT / "scenarios" / "rig" / "autodriller_sliding.toml"
+# Tagging bottom on Drilling.ssp: the driller's lever (control_mode_index 1 =
+# speed_command) and the pumps off (no motor), as scenarios/rig/tag_bottom.toml.
+TAG_SCENARIO = ROOT / "scenarios" / "rig" / "tag_bottom.toml"
+TAG_PARAMETERS = {("drawworks", "control_mode_index"): 1, ("string", "motor_speed"): 0.0}
 STEPS_MS = [1, 2, 5, 10, 20]
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -272,7 +276,8 @@ def run_libcosim(h, driller, duration, ssp=SSP, recorded=RECORDED, parameters=No
     assert execution.add_observer(observer) and execution.add_manipulator(manipulator)
     dw, dw_refs = index["drawworks"], refs["drawworks"]
     for (component, name), value in (parameters or {}).items():
-        ok = execution.real_initial_value(index[component], refs[component][name], float(value))
+        kind = {bool: "boolean", int: "integer", float: "real"}[type(value)]
+        ok = getattr(execution, f"{kind}_initial_value")(index[component], refs[component][name], value)
         assert ok, f"libcosim refused the initial value {component}.{name} = {value}"
 
     def sample(t):
@@ -393,15 +398,25 @@ def drilling_comparison(run, native, settled_from, recorded=DRILLING_RECORDED):
     return rows, tags
 
 
-def drilling_main(out, rpm=0.0, h=0.005):
+def drilling_main(out, rpm=0.0, tag=False, h=0.005):
     """Drilling.ssp in libcosim against `dtd rig` on its scenario, the top drive at `rpm`
-    (0: sliding): table and figure."""
+    (0: sliding), or tagging bottom (`TAG_SCENARIO`, held values over its last 10 s):
+    table and figure."""
     with tempfile.TemporaryDirectory() as folder:
-        scenario, parameters = rotating_drilling_scenario(folder, rpm) if rpm else (DRILLING_SCENARIO, {})
+        if tag:
+            scenario, parameters = TAG_SCENARIO, TAG_PARAMETERS
+            how = "Tagging bottom with the driller's lever"
+        elif rpm:
+            scenario, parameters = rotating_drilling_scenario(folder, rpm)
+            how = f"Autodriller turning at {rpm:g} rpm (ROP limit 120 m/h) at 100 kN"
+        else:
+            scenario, parameters = DRILLING_SCENARIO, {}
+            how = "Autodriller sliding at 100 kN"
         driller, duration = Driller.from_scenario(scenario), scenario_duration(scenario)
         native = run_native(scenario, DRILLING_RECORDED)
         run = run_libcosim(h, driller, duration, DRILLING_SSP, DRILLING_RECORDED, parameters)
-    rows, tags = drilling_comparison(run, native, duration - 60.0)
+    settled = 10.0 if tag else 60.0
+    rows, tags = drilling_comparison(run, native, duration - settled)
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "libcosim_vs_native.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -424,12 +439,11 @@ def drilling_main(out, rpm=0.0, h=0.005):
         ax.set_ylabel(label)
         ax.legend(fontsize=8)
     axes[-1].set_xlabel("time [s]")
-    how = f"turning at {rpm:g} rpm (ROP limit 120 m/h)" if rpm else "sliding"
-    fig.suptitle(f"Autodriller {how} at 100 kN in the paper's well: libcosim (SSP) against the native rig")
+    fig.suptitle(f"{how} in the paper's well: libcosim (SSP) against the native rig")
     fig.tight_layout()
     fig.savefig(out / "libcosim_vs_native.png", dpi=110)
     print(f"tag: native {tags['native']:.2f} s, libcosim {tags['run']:.2f} s")
-    print("| variable | native, last 60 s | libcosim, last 60 s | largest difference | RMS difference |")
+    print(f"| variable | native, last {settled:g} s | libcosim, last {settled:g} s | largest difference | RMS difference |")
     print("|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['variable']} | {r['settled_native']:.6g} | {r['settled_run']:.6g} | {r['max_abs']:.3g} | {r['rms']:.3g} |")
@@ -440,10 +454,15 @@ def main():
     parser.add_argument("--out", type=Path)
     parser.add_argument("--drilling", action="store_true", help="Drilling.ssp against dtd rig (autodriller sliding)")
     parser.add_argument("--rpm", type=float, default=0.0, help="with --drilling: the top drive turning at RPM")
+    parser.add_argument("--tag", action="store_true", help="with --drilling: tagging bottom with the lever")
     args = parser.parse_args()
     if args.drilling:
         default = ROOT / "docs" / "figures" / "drilling_cosim"
-        drilling_main(args.out or (default / f"{args.rpm:g}_rpm" if args.rpm else default), args.rpm)
+        if args.tag:
+            default = default / "tag_bottom"
+        elif args.rpm:
+            default = default / f"{args.rpm:g}_rpm"
+        drilling_main(args.out or default, args.rpm, args.tag)
         return
     args.out = args.out or ROOT / "docs" / "figures" / "rig_cosim"
     rows, native, runs = error_table()

@@ -221,6 +221,31 @@ def test_drilling_ssp_turning_in_libcosim_equals_the_native_rig(sliding, tmp_pat
     assert table["rop"]["settled_run"] > sliding[0]["rop"]["settled_run"], "more WOB and more bit speed"
 
 
+def test_tagging_bottom_in_libcosim_equals_the_native_rig():
+    """Drilling.ssp with the driller's lever (control_mode_index 1 = speed_command) and the
+    pumps off (motor_speed 0), set as initial values over the SSP's, in libcosim at 5 ms
+    against `dtd rig` on scenarios/rig/tag_bottom.toml: lowered 1 m onto a bottom 0.5 m
+    below the bit and stopped, the bit tags at the same time, nothing drills, and the held
+    hook load and surface WOB are the native ones within 0.2 %. The held downhole WOB is
+    asked within 1 kN, the RMS bound of the runs: the bit sticks when the lever stops and
+    keeps the WOB of that instant, so the co-simulation's instantaneous difference from
+    the native run while lowering (its axial ringing, RMS 0.2 kN) stays frozen in it
+    (0.24 kN, 0.22 %; at 1, 2 and 10 ms 0.02-0.19 %: not a step-size error)."""
+    table, tags = drilling_runs(rig_masters.TAG_SCENARIO, rig_masters.TAG_PARAMETERS)
+    assert 10.0 < tags["native"] < 13.0 and abs(tags["run"] - tags["native"]) <= 0.1, tags
+    for name in ["hook_load", "surface_wob"]:
+        r = table[name]
+        assert abs(r["settled_run"] / r["settled_native"] - 1) < 2e-3, r
+    r = table["wob_downhole"]
+    assert abs(r["settled_run"] - r["settled_native"]) < 1e3, r
+    assert table["wob_downhole"]["rms"] < 1e3 and table["hook_load"]["rms"] < 1e3, table
+    for name in ["rop", "bit_torque"]:
+        assert table[name]["max_abs"] == 0 and table[name]["settled_native"] == 0, "no motor, no rotation"
+    assert table["hole_depth"]["max_abs"] == 0, "the bottom stays where it was"
+    held = table["surface_wob"]["settled_run"], table["wob_downhole"]["settled_run"]
+    assert held[1] > 50e3 and held[0] - held[1] > 10e3, ("the drag holds part of the WOB", held)
+
+
 def drawworks_slave(tmp_path, messages):
     md = read_model_description(str(DRAWWORKS))
     unzipped = extract(str(DRAWWORKS), str(tmp_path / "drawworks"))
