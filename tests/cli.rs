@@ -569,8 +569,8 @@ fn a_standpipe_pressure_beyond_any_rig_rating_runs_with_a_warning() {
 
 // Compared with: the issue's list of what `dtd bench` reports (issue 10): every case with
 // every kernel this processor runs, a real-time factor, node-updates per second and the
-// speed-up over the reference, the limit estimate, and the answer on threads. Nothing
-// here depends on the machine's speed.
+// speed-up over the reference, the limit estimate (an upper bound: no fast kernel above
+// 100 % of it), and the answer on threads. Nothing here depends on the machine's speed.
 #[test]
 fn bench_prints_every_case_with_every_kernel_and_the_limit() {
     let result = dtd().args(["bench", "--duration", "0.1"]).output().unwrap();
@@ -584,9 +584,14 @@ fn bench_prints_every_case_with_every_kernel_and_the_limit() {
             rows.len() >= 2 && rows.iter().any(|r| r.contains("reference")),
             "{case}: {out}"
         );
-        // The reference row carries the estimate [M/s], the fast rows their share of it.
+        // The reference row carries the estimate [M/s], the fast rows their share of it,
+        // which an upper bound keeps at or below 100 % however slow the machine.
         for row in &rows[1..] {
-            assert!(row.trim_end().ends_with('%'), "{row}");
+            let share = row.trim_end().strip_suffix('%');
+            let share: f64 = (share.and_then(|r| r.split_whitespace().last()))
+                .and_then(|p| p.parse().ok())
+                .unwrap_or_else(|| panic!("no share of the limit: {row}"));
+            assert!(share <= 100.0, "a kernel beats its limit: {row}\n{out}");
         }
         assert!(rows.iter().all(|r| r.contains("x (")), "{out}");
     }

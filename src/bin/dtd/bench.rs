@@ -26,9 +26,16 @@ struct Cost {
     divisions: f64,
     /// Other floating-point operations, compares and selects.
     operations: f64,
-    /// Bytes of array traffic.
-    bytes: f64,
-    /// Bytes of the arrays it touches (the working set per node).
+    /// The passes over the nodes, in order.
+    passes: &'static [Pass],
+}
+
+/// What one pass of a sweep streams per node.
+#[derive(Clone, Copy)]
+struct Pass {
+    /// Bytes read: each array once (a node's neighbour comes from the same cache line).
+    reads: f64,
+    /// Bytes of the arrays it reads or writes: the working set of the pass per node.
     footprint: f64,
 }
 
@@ -37,8 +44,20 @@ const AXIAL: Cost = Cost {
     roots: 1.0,
     divisions: 0.0,
     operations: 41.0,
-    bytes: 200.0,
-    footprint: 152.0,
+    passes: &[SEGMENT_PASS, AXIAL_NODE_PASS],
+};
+
+/// The segment pass: u, v and 9 segment constants read; force and both shares written.
+const SEGMENT_PASS: Pass = Pass {
+    reads: 11.0 * 8.0,
+    footprint: 14.0 * 8.0,
+};
+
+/// The axial node pass: force, both shares, load, drag, Δt/m, v and u read; friction
+/// force (8 B) and state (1 B) written beside v and u.
+const AXIAL_NODE_PASS: Pass = Pass {
+    reads: 8.0 * 8.0,
+    footprint: 9.0 * 8.0 + 1.0,
 };
 
 /// The turning step while the nodes slide (the sliding pass of the two-dimensional law):
@@ -47,12 +66,24 @@ const TURNING: Cost = Cost {
     roots: 2.0,
     divisions: 1.0,
     operations: 77.0,
-    bytes: 314.0,
-    footprint: 226.0,
+    passes: &[
+        SEGMENT_PASS,
+        // Torques: θ and the torsional stiffness read, the torque written.
+        Pass {
+            reads: 2.0 * 8.0,
+            footprint: 3.0 * 8.0,
+        },
+        // Sliding pass: 12 per-node arrays and u, v, θ, ω read; friction force and
+        // moment (8 B each), state and stick-test flag (1 B each) written.
+        Pass {
+            reads: 16.0 * 8.0,
+            footprint: 18.0 * 8.0 + 2.0,
+        },
+    ],
 };
 
 /// Throughputs of this processor measured at the start of the run (widest vector unit,
-/// L1-resident arrays unless said): [ns per element].
+/// L1-resident arrays, the fastest of [`TRIALS`]): [ns per element].
 struct Machine {
     /// Square root.
     root: f64,
@@ -67,37 +98,57 @@ impl Machine {
         let n = 2048;
         let x: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 0.618).fract()).collect();
         let mut y = vec![0.0; n];
-        let time = |f: &dyn Fn(&[f64], &mut [f64]), y: &mut [f64]| {
-            let reps = 4000;
-            let start = cpu();
-            for _ in 0..reps {
-                f(&x, y);
-                std::hint::black_box(&mut *y);
-            }
-            (cpu() - start) * 1e9 / (reps * n) as f64
+        let reps = 400;
+        let mut time = |f: &dyn Fn(&[f64], &mut [f64])| {
+            let seconds = fastest(|| {
+                for _ in 0..reps {
+                    f(&x, &mut y);
+                    std::hint::black_box(&mut y);
+                }
+            });
+            seconds * 1e9 / (reps * n) as f64
         };
         Machine {
-            root: time(&roots, &mut y),
-            division: time(&divisions, &mut y),
-            operation: time(&operations, &mut y) / OPERATIONS_PER_ELEMENT,
+            root: time(&roots),
+            division: time(&divisions),
+            operation: time(&operations) / OPERATIONS_PER_ELEMENT,
         }
     }
 
-    /// Node-updates per second a sweep of cost `c` whose arrays stream at `bandwidth`
-    /// [B/ns] cannot much exceed (a roofline): the slowest of the divider's work (roots
-    /// and divisions share one unit), the other operations and the memory traffic, each
-    /// alone.
-    fn limit(&self, c: Cost, bandwidth: f64) -> (f64, &'static str) {
+    /// Node-updates per second a sweep of cost `c` over `nodes` nodes cannot exceed (a
+    /// roofline): the slowest of the divider's work (roots and divisions share one unit),
+    /// the other operations, and the reads of its passes, each pass at the read bandwidth
+    /// of its own working set, each term alone. Writes are left out: in L1 they go
+    /// through the store ports beside the loads, and a bound may omit work.
+    fn limit(&self, c: Cost, nodes: f64) -> (f64, &'static str) {
+        let reads: f64 = (c.passes.iter())
+            .map(|p| p.reads / bandwidth((p.footprint * nodes) as usize))
+            .sum();
         let terms = [
             (c.roots * self.root + c.divisions * self.division, "divider"),
             (c.operations * self.operation, "operations"),
-            (c.bytes / bandwidth, "memory"),
+            (reads, "memory"),
         ];
         let (ns, name) = terms
             .into_iter()
             .fold((0.0, ""), |a, b| if b.0 > a.0 { b } else { a });
         (1e9 / ns, name)
     }
+}
+
+/// Trials of each throughput measurement.
+const TRIALS: usize = 10;
+
+/// The shortest CPU time [s] of [`TRIALS`] runs of `f`: other processes on the core only
+/// slow a run down (they take its cache lines), so the fastest is this processor's own.
+fn fastest(mut f: impl FnMut()) -> f64 {
+    (0..TRIALS)
+        .map(|_| {
+            let start = cpu();
+            f();
+            cpu() - start
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 #[multiversion::multiversion(targets(
@@ -140,17 +191,19 @@ fn operations(x: &[f64], y: &mut [f64]) {
     }
 }
 
-/// Bytes per ns of a read stream over `bytes` of data (L1, L2 or memory by its size).
+/// Bytes per ns of a read stream over `bytes` of data (L1, L2 or memory by its size), the
+/// fastest of [`TRIALS`].
 fn bandwidth(bytes: usize) -> f64 {
     let x = vec![1.0f64; bytes / 8];
-    let reps = (200_000_000 / bytes).max(1);
-    let start = cpu();
-    let mut sum = 0.0;
-    for _ in 0..reps {
-        sum += sum_of(&x);
-    }
-    std::hint::black_box(sum);
-    (reps * bytes) as f64 / ((cpu() - start) * 1e9)
+    let reps = (20_000_000 / bytes).max(1);
+    let seconds = fastest(|| {
+        let mut sum = 0.0;
+        for _ in 0..reps {
+            sum += sum_of(&x);
+        }
+        std::hint::black_box(sum);
+    });
+    (reps * bytes) as f64 / (seconds * 1e9)
 }
 
 #[multiversion::multiversion(targets(
@@ -291,7 +344,7 @@ pub fn run(duration: f64) -> BenchResult<()> {
     let mut long_step_cpu = f64::NAN;
     for (label, config, rpm, duration, cost, is_long) in cases {
         let nodes = config.mesh(Path::new("."))?.segments() as f64 + 1.0;
-        let estimate = cost.map(|c| machine.limit(c, bandwidth((c.footprint * nodes) as usize)));
+        let estimate = cost.map(|c| machine.limit(c, nodes));
         let mut reference_cpu = f64::NAN;
         for kernel in Kernel::available() {
             let (wall, cpu, sim) = bench_case(&config, rpm, duration, kernel)?;
@@ -321,7 +374,7 @@ pub fn run(duration: f64) -> BenchResult<()> {
         }
     }
     println!(
-        "  limit: a roofline for the kernel's work per node-update (docs/speed.md): the slowest of its divider work, its other operations (throughputs above) and its array traffic at the read bandwidth of its working set, each alone; % = each fast kernel's share of it"
+        "  limit: a roofline for the kernel's work per node-update (docs/speed.md): the slowest of its divider work, its other operations (throughputs above) and its reads, each pass's at the read bandwidth of that pass's working set, each alone (the fastest of 10 trials each); % = each fast kernel's share of it"
     );
     threads(long_step_cpu);
     Ok(())
