@@ -16,8 +16,9 @@ tests/python/test_rig.py keeps the two equal.
 
 Drilling on bottom (`DRILLING_SSP`, target/fmu/Drilling.ssp, the case of
 `DRILLING_SCENARIO`) runs the same way with `DRILLING_RECORDED`; `--rpm` turns the top
-drive (`rotating_drilling_scenario`):
-    .venv/bin/python scripts/rig_masters.py --drilling [--rpm 60 | --tag] [--out docs/figures/drilling_cosim]
+drive (`rotating_drilling_scenario`), `--tag` tags bottom with the lever, `--vibrating` runs
+the paper's vibrating WOB on bottom (`VIBRATING_SCENARIO`):
+    .venv/bin/python scripts/rig_masters.py --drilling [--rpm 60 | --tag | --vibrating] [--out docs/figures/drilling_cosim]
 
 Run as a script to write the co-simulation error table:
     .venv/bin/python scripts/rig_masters.py [--out docs/figures/rig_cosim]
@@ -47,6 +48,9 @@ DRILLING_SCENARIO = ROOT / "scenarios" / "rig" / "autodriller_sliding.toml"
 # speed_command) and the pumps off (no motor), as scenarios/rig/tag_bottom.toml.
 TAG_SCENARIO = ROOT / "scenarios" / "rig" / "tag_bottom.toml"
 TAG_PARAMETERS = {("drawworks", "control_mode_index"): 1, ("string", "motor_speed"): 0.0}
+# The paper's vibrating WOB on bottom (50 kN at 1 Hz at the bit, the driller's lever):
+# `vibrating_parameters` reads what Drilling.ssp must change from it.
+VIBRATING_SCENARIO = ROOT / "scenarios" / "rig" / "vibrating_wob.toml"
 STEPS_MS = [1, 2, 5, 10, 20]
 NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
@@ -375,9 +379,25 @@ def rotating_drilling_scenario(folder, rpm, rop_limit=ROTATING_ROP_LIMIT, bottom
     return path, {("drawworks", "rop_limit"): rop_limit, ("string", "bottom_offset"): bottom_offset}
 
 
+def vibrating_parameters(scenario=VIBRATING_SCENARIO):
+    """The Drilling.ssp parameters ({(component, name): value}) that differ for `scenario`'s
+    vibrating WOB, read from its `[model.bit]`: the driller's lever (control_mode_index 1),
+    the bottom offset (0 = on bottom) and the oscillating force and its frequency at the bit.
+    The rest (slack-off friction, frictionless sheaves) is the SSP's own."""
+    with open(scenario, "rb") as f:
+        bit = tomllib.load(f)["model"]["bit"]
+    return {
+        ("drawworks", "control_mode_index"): 1,
+        ("string", "bottom_offset"): float(bit.get("bottom_offset", 0.0)),
+        ("string", "oscillator_force"): float(bit["oscillator_force"]),
+        ("string", "oscillator_frequency"): float(bit["oscillator_frequency"]),
+    }
+
+
 def drilling_comparison(run, native, settled_from, recorded=DRILLING_RECORDED):
     """Per recorded quantity: largest and RMS difference of `run` from `native`, the means
-    of both from `settled_from` [s] on, and the tag time (first downhole WOB) of each."""
+    of both from `settled_from` [s] on and half their range there, and the tag time (first
+    downhole WOB) of each."""
     i, j = common_samples(run, native)
     late = native[i, 0] >= settled_from
     rows = []
@@ -389,6 +409,8 @@ def drilling_comparison(run, native, settled_from, recorded=DRILLING_RECORDED):
             "rms": float(math.sqrt(np.mean(diff**2))),
             "settled_native": float(np.mean(native[i, column][late])),
             "settled_run": float(np.mean(run[j, column][late])),
+            "half_range_native": float(np.ptp(native[i, column][late]) / 2),
+            "half_range_run": float(np.ptp(run[j, column][late]) / 2),
         })  # fmt: skip
     wob = [n for _, n in recorded].index("wob_downhole") + 1
     tags = {
@@ -398,14 +420,17 @@ def drilling_comparison(run, native, settled_from, recorded=DRILLING_RECORDED):
     return rows, tags
 
 
-def drilling_main(out, rpm=0.0, tag=False, h=0.005):
+def drilling_main(out, rpm=0.0, tag=False, vibrating=False, h=0.005):
     """Drilling.ssp in libcosim against `dtd rig` on its scenario, the top drive at `rpm`
-    (0: sliding), or tagging bottom (`TAG_SCENARIO`, held values over its last 10 s):
-    table and figure."""
+    (0: sliding), tagging bottom (`TAG_SCENARIO`, held values over its last 10 s), or the
+    vibrating WOB on bottom (`VIBRATING_SCENARIO`): table and figure."""
     with tempfile.TemporaryDirectory() as folder:
         if tag:
             scenario, parameters = TAG_SCENARIO, TAG_PARAMETERS
             how = "Tagging bottom with the driller's lever"
+        elif vibrating:
+            scenario, parameters = VIBRATING_SCENARIO, vibrating_parameters()
+            how = "Sliding at 36 m/h on bottom with a 50 kN, 1 Hz force at the bit"
         elif rpm:
             scenario, parameters = rotating_drilling_scenario(folder, rpm)
             how = f"Autodriller turning at {rpm:g} rpm (ROP limit 120 m/h) at 100 kN"
@@ -443,10 +468,13 @@ def drilling_main(out, rpm=0.0, tag=False, h=0.005):
     fig.tight_layout()
     fig.savefig(out / "libcosim_vs_native.png", dpi=110)
     print(f"tag: native {tags['native']:.2f} s, libcosim {tags['run']:.2f} s")
-    print(f"| variable | native, last {settled:g} s | libcosim, last {settled:g} s | largest difference | RMS difference |")
-    print("|---|---|---|---|---|")
+    print(f"| variable | native, last {settled:g} s | libcosim, last {settled:g} s | largest difference | RMS difference | half range native / libcosim |")
+    print("|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['variable']} | {r['settled_native']:.6g} | {r['settled_run']:.6g} | {r['max_abs']:.3g} | {r['rms']:.3g} |")
+        print(
+            f"| {r['variable']} | {r['settled_native']:.6g} | {r['settled_run']:.6g} | {r['max_abs']:.3g} | {r['rms']:.3g}"
+            f" | {r['half_range_native']:.4g} / {r['half_range_run']:.4g} |"
+        )
 
 
 def main():
@@ -455,14 +483,17 @@ def main():
     parser.add_argument("--drilling", action="store_true", help="Drilling.ssp against dtd rig (autodriller sliding)")
     parser.add_argument("--rpm", type=float, default=0.0, help="with --drilling: the top drive turning at RPM")
     parser.add_argument("--tag", action="store_true", help="with --drilling: tagging bottom with the lever")
+    parser.add_argument("--vibrating", action="store_true", help="with --drilling: the vibrating WOB on bottom")
     args = parser.parse_args()
     if args.drilling:
         default = ROOT / "docs" / "figures" / "drilling_cosim"
         if args.tag:
             default = default / "tag_bottom"
+        elif args.vibrating:
+            default = default / "vibrating_wob"
         elif args.rpm:
             default = default / f"{args.rpm:g}_rpm"
-        drilling_main(args.out or default, args.rpm, args.tag)
+        drilling_main(args.out or default, args.rpm, args.tag, args.vibrating)
         return
     args.out = args.out or ROOT / "docs" / "figures" / "rig_cosim"
     rows, native, runs = error_table()

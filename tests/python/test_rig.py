@@ -175,8 +175,8 @@ def sliding():
 SETTLED = ["hook_load", "surface_wob", "wob_downhole", "rop", "bit_torque"]
 
 
-def assert_libcosim_is_the_native_rig(table, tags):
-    assert 10.0 < tags["native"] < 60.0 and abs(tags["run"] - tags["native"]) <= 0.1, tags
+def assert_libcosim_is_the_native_rig(table, tags, tagged_within=(10.0, 60.0)):
+    assert tagged_within[0] < tags["native"] < tagged_within[1] and abs(tags["run"] - tags["native"]) <= 0.1, tags
     for name in SETTLED:
         r = table[name]
         assert abs(r["settled_run"] / r["settled_native"] - 1) < 2e-3, r
@@ -244,6 +244,29 @@ def test_tagging_bottom_in_libcosim_equals_the_native_rig():
     assert table["hole_depth"]["max_abs"] == 0, "the bottom stays where it was"
     held = table["surface_wob"]["settled_run"], table["wob_downhole"]["settled_run"]
     assert held[1] > 50e3 and held[0] - held[1] > 10e3, ("the drag holds part of the WOB", held)
+
+
+def test_vibrating_wob_on_bottom_in_libcosim_equals_the_native_rig():
+    """The paper's vibrating WOB on bottom (scenarios/rig/vibrating_wob.toml: the driller's
+    lever at 36 m/h, the bit on bottom from the start, a 50 kN, 1 Hz force at the bit) on
+    Drilling.ssp in libcosim at 5 ms, control_mode_index 1, bottom_offset 0 and the force
+    set as initial values over the SSP's (`rig_masters.vibrating_parameters`), against
+    `dtd rig` on the scenario: the bit is on bottom at the first sample in both, and the
+    settled means over the last 60 s (60 cycles) of hook load, surface WOB, downhole WOB,
+    ROP and bit torque are the native ones within 0.2 % (measured 0.0003-0.008 %). The
+    downhole WOB's half range there is the native one within 0.5 % (measured 0.06 %): an
+    extreme, it carries the instantaneous difference (RMS 42 N), not its mean; a force that
+    did not reach the string would leave a swing of 0.3 kN, not 49 kN. And in libcosim the
+    physics of tests/drilling.rs holds: the bit drills at the hook's 36 m/h within 1 %, the
+    downhole WOB swings by the 50 kN within 10 %, and the 1 Hz rocking takes drag away (the
+    surface WOB is 36 kN below the steady case's 136 kN, docs/drilling.md)."""
+    table, tags = drilling_runs(rig_masters.VIBRATING_SCENARIO, rig_masters.vibrating_parameters())
+    assert_libcosim_is_the_native_rig(table, tags, tagged_within=(0.0, 0.1))
+    swing = table["wob_downhole"]
+    assert abs(swing["half_range_run"] / swing["half_range_native"] - 1) < 5e-3, swing
+    assert abs(swing["half_range_run"] - 50e3) < 5e3, swing
+    assert abs(table["rop"]["settled_run"] * 3600 / 36.0 - 1) < 0.01, table["rop"]
+    assert table["surface_wob"]["settled_run"] < 120e3, table["surface_wob"]
 
 
 def drawworks_slave(tmp_path, messages):
