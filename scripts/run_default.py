@@ -30,7 +30,11 @@ def main():
     fmu, out = sys.argv[1], Path(sys.argv[2])
     out.mkdir(parents=True, exist_ok=True)
     t = np.arange(0.0, STOP + STEP / 2, STEP)
-    signals = np.array(list(zip(t, hook(t), 0 * t)), dtype=[("time", float), ("hook_displacement", float), ("wob", float)])
+    # Every continuous input, so fmpy warns of none missing: the hook's velocity (read only with
+    # use_hook_velocity), no WOB, no pumps, no rotation.
+    velocity = trapezoidal(t, DISTANCE, START, DURATION, RAMP)[1]
+    columns = {"hook_displacement": hook(t), "hook_velocity": velocity, "wob": 0 * t, "pump_rate": 0 * t, "top_drive_speed": 0 * t, "torque_on_bit": 0 * t}
+    signals = np.array(list(zip(t, *columns.values())), dtype=[("time", float)] + [(name, float) for name in columns])
     names = ["hook_load", "bit_displacement", "bit_velocity", "stick_fraction", "min_effective_force"]
     result = simulate_fmu(fmu, stop_time=STOP, output_interval=STEP, input=signals, output=names)
     header = "time,hook_displacement," + ",".join(names)
