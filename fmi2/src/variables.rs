@@ -91,6 +91,44 @@ impl<V> Variable<i32, V> {
     }
 }
 
+/// A range-checked Real input or parameter (`$causality`: `Input` or `Parameter`) read and
+/// written at `$place` of the values `$v`.
+#[macro_export]
+macro_rules! settable_real {
+    ($causality:ident, $name:literal, $vr:expr, $unit:literal, $desc:literal, $range:expr, |$v:ident| $place:expr) => {
+        $crate::Variable {
+            name: $name,
+            vr: $vr,
+            causality: $crate::Causality::$causality,
+            unit: $unit,
+            description: $desc,
+            range: Some($range),
+            get: |$v: &_| $place,
+            set: Some(|$v: &mut _, x: f64| {
+                $place = x;
+                Ok(())
+            }),
+        }
+    };
+}
+
+/// A Real output read at `$place` of the values `$v`.
+#[macro_export]
+macro_rules! real_output {
+    ($name:literal, $vr:expr, $unit:literal, $desc:literal, |$v:ident| $place:expr) => {
+        $crate::Variable {
+            name: $name,
+            vr: $vr,
+            causality: $crate::Causality::Output,
+            unit: $unit,
+            description: $desc,
+            range: None,
+            get: |$v: &_| $place,
+            set: None,
+        }
+    };
+}
+
 /// Finds a variable by value reference.
 pub fn find<T, V>(table: &'static [Variable<T, V>], vr: u32) -> Option<&'static Variable<T, V>> {
     table.iter().find(|v| v.vr == vr)

@@ -61,35 +61,12 @@ pub const FRICTION_STATES: &str = "friction_states";
 pub type Variable<T> = fmi2::Variable<T, Values>;
 
 macro_rules! real_param {
-    ($name:literal, $vr:expr, $unit:literal, $desc:literal, $range:expr, |$v:ident| $place:expr) => {
-        Variable {
-            name: $name,
-            vr: $vr,
-            causality: Causality::Parameter,
-            unit: $unit,
-            description: $desc,
-            range: Some($range),
-            get: |$v: &Values| $place,
-            set: Some(|$v: &mut Values, x: f64| {
-                $place = x;
-                Ok(())
-            }),
-        }
-    };
+    ($($args:tt)*) => { fmi2::settable_real!(Parameter, $($args)*) };
 }
 
 macro_rules! real_output {
     ($name:literal, $vr:expr, $unit:literal, $desc:literal, $field:ident) => {
-        Variable {
-            name: $name,
-            vr: $vr,
-            causality: Causality::Output,
-            unit: $unit,
-            description: $desc,
-            range: None,
-            get: |v: &Values| v.outputs.$field,
-            set: None,
-        }
+        fmi2::real_output!($name, $vr, $unit, $desc, |v| v.outputs.$field)
     };
 }
 

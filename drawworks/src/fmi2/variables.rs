@@ -49,52 +49,21 @@ pub type Variable<T> = fmi2::Variable<T, Values>;
 
 macro_rules! real_param {
     ($name:literal, $vr:expr, $unit:literal, $desc:literal, $range:expr, $field:ident) => {
-        Variable {
-            name: $name,
-            vr: $vr,
-            causality: Causality::Parameter,
-            unit: $unit,
-            description: $desc,
-            range: Some($range),
-            get: |v: &Values| v.config.$field,
-            set: Some(|v: &mut Values, x: f64| {
-                v.config.$field = x;
-                Ok(())
-            }),
-        }
+        fmi2::settable_real!(Parameter, $name, $vr, $unit, $desc, $range, |v| v
+            .config
+            .$field)
     };
 }
 
 macro_rules! real_input {
     ($name:literal, $vr:expr, $unit:literal, $desc:literal, $range:expr, $field:ident) => {
-        Variable {
-            name: $name,
-            vr: $vr,
-            causality: Causality::Input,
-            unit: $unit,
-            description: $desc,
-            range: Some($range),
-            get: |v: &Values| v.$field,
-            set: Some(|v: &mut Values, x: f64| {
-                v.$field = x;
-                Ok(())
-            }),
-        }
+        fmi2::settable_real!(Input, $name, $vr, $unit, $desc, $range, |v| v.$field)
     };
 }
 
 macro_rules! real_output {
     ($name:literal, $vr:expr, $unit:literal, $desc:literal, $field:ident) => {
-        Variable {
-            name: $name,
-            vr: $vr,
-            causality: Causality::Output,
-            unit: $unit,
-            description: $desc,
-            range: None,
-            get: |v: &Values| v.outputs.$field,
-            set: None,
-        }
+        fmi2::real_output!($name, $vr, $unit, $desc, |v| v.outputs.$field)
     };
 }
 
