@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 cargo run --release -q -p fmu_build
-.venv/bin/python scripts/paper.py "$@"
+.venv/bin/python -m dtd.paper "$@"

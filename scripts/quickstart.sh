@@ -5,4 +5,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 cargo run --release -q -p fmu_build
-.venv/bin/python scripts/run_default.py target/fmu/DynamicTorqueDrag.fmu out/default
+.venv/bin/python -m dtd.run_default target/fmu/DynamicTorqueDrag.fmu out/default

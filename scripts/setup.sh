@@ -3,7 +3,8 @@
 # packages the plots link against and libclang-dev, which bindgen in `fmi-sys` (under the
 # `fmi` crate of the importer test) needs (checked with dpkg -s, installed with apt-get as root)
 # and a Python virtual environment .venv with the pinned packages of requirements.txt
-# and the studies package (studies/, the `dtd-studies` command).
+# and the project's Python package (python/dtd: the fmpy driver, the scripts as
+# `python -m dtd.<name>`, the studies and their `dtd-studies` command).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -36,8 +37,10 @@ if [ ! -x .venv/bin/python ] || ! cmp -s scripts/requirements.txt .venv/requirem
   cp scripts/requirements.txt .venv/requirements.txt
 fi
 
-# The studies package (dtd-studies), editable, from this checkout.
-if [ "$(.venv/bin/python -c 'import dtd_studies; print(dtd_studies.__file__)' 2>/dev/null)" != "$PWD/studies/dtd_studies/__init__.py" ]; then
-  echo "setup: installing the studies package into .venv" >&2
-  .venv/bin/pip install -q --no-deps --no-build-isolation -e studies
+# The project's Python package (dtd), editable, from this checkout; the studies package it
+# replaced (dtd-studies, before issue 19) removed from an older .venv.
+if [ "$(.venv/bin/python -c 'import dtd; print(dtd.__file__)' 2>/dev/null)" != "$PWD/python/dtd/__init__.py" ]; then
+  echo "setup: installing the dtd Python package into .venv" >&2
+  .venv/bin/pip uninstall -q -y dtd-studies >/dev/null 2>&1 || true
+  .venv/bin/pip install -q --no-deps --no-build-isolation -e python
 fi

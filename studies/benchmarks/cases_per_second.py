@@ -8,10 +8,12 @@ import argparse
 import os
 import time
 
-from dtd_studies import broomstick, scenario
-from dtd_studies.cluster import Cluster
-from dtd_studies.fmu import DEFAULT_FMU, ROOT, Description, Trip
-from dtd_studies.loads import evaluate
+from dtd import ROOT, STRING_FMU as DEFAULT_FMU, scenario
+from dtd.fmu import Description
+from dtd.studies import broomstick
+from dtd.studies.cluster import Cluster
+from dtd.studies.loads import evaluate
+from dtd.studies.model import Trip
 
 TRIPS = 8
 

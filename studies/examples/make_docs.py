@@ -6,8 +6,9 @@ Usage: .venv/bin/python studies/examples/make_docs.py"""
 import shutil
 import sys
 
-from dtd_studies import cli, scenario, synthetic
-from dtd_studies.fmu import DEFAULT_FMU, ROOT, Model
+from dtd import ROOT, STRING_FMU as DEFAULT_FMU, scenario
+from dtd.studies import cli, synthetic
+from dtd.studies.model import Model
 
 EXAMPLES = ROOT / "studies" / "examples"
 SCENARIO = ROOT / "scenarios" / "trip_out_trapezoidal.toml"

@@ -2,8 +2,8 @@
 
 import pytest
 
-from dtd_studies import scenario as scenario_file
-from dtd_studies.fmu import DEFAULT_FMU, ROOT, Model
+from dtd import ROOT, STRING_FMU as DEFAULT_FMU, scenario as scenario_file
+from dtd.studies.model import Model
 
 #: The paper's trip out (scenarios/) with 30 m segments: the static loads differ from 9 m
 #: ones by discretisation only, and every case runs three times faster.
@@ -43,7 +43,7 @@ def repo():
 @pytest.fixture(scope="session")
 def cluster(fmu_path):
     """A local Dask cluster of two worker processes with the FMU plugin."""
-    from dtd_studies.cluster import Cluster
+    from dtd.studies.cluster import Cluster
 
     with Cluster(fmu_path, workers=2) as c:
         yield c

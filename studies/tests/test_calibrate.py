@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from dtd_studies import calibrate, measured, synthetic
+from dtd.studies import calibrate, measured, synthetic
 
 TRUE_MU = 0.23
 NOISE_N = 3000.0  # 3 kN, a good weight indicator's scatter

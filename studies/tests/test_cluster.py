@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 from distributed import Client
 
-from dtd_studies import broomstick, cli, loads
-from dtd_studies.fmu import FmuError
+from dtd.fmu import FmuError
+from dtd.studies import broomstick, cli, loads
 
 DASK = Path(sys.executable).with_name("dask")
 ARGS = ["--depths", "1500:2700:600", "--mu", "0.15,0.3"]
@@ -28,7 +28,7 @@ def cli_broomstick(scenario_path, fmu_path, out, *extra):
 @pytest.fixture
 def external_cluster(tmp_path, repo):
     """A scheduler and two single-threaded workers started as processes, stopped after."""
-    env = dict(os.environ, PYTHONPATH=str(repo / "studies"))
+    env = dict(os.environ, PYTHONPATH=str(repo / "python"))
     file = tmp_path / "scheduler.json"
     common = ["--no-dashboard"]
     scheduler = subprocess.Popen(

@@ -6,8 +6,8 @@ import csv
 
 import pytest
 
-from dtd_studies import envelope, loads
-from dtd_studies.fmu import Trip
+from dtd.studies import envelope, loads
+from dtd.studies.model import Trip
 
 SEARCH = dict(speed_max=1.0, tolerance=0.02, cruise=2.0, settle=1.0)
 

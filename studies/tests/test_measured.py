@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from dtd_studies.measured import MeasuredFileError, read
+from dtd.studies.measured import MeasuredFileError, read
 
 GOOD = "bit_depth,operation,hook_load,comment\n1500,pick_up,380000,first\n\n2700,rotating,3.2e5,\n"
 
@@ -57,7 +57,7 @@ def test_installed_command_answers_help():
 def test_command_line_refuses_a_depth_beyond_the_well(tmp_path, scenario_path, repo):
     path = write(tmp_path, "bit_depth,operation,hook_load\n2000,pick_up,400000\n2701,slack_off,300000\n")
     run = subprocess.run(
-        [sys.executable, "-m", "dtd_studies", "calibrate", str(scenario_path), "--measured", str(path), "--out", str(tmp_path / "out")],
+        [sys.executable, "-m", "dtd.studies", "calibrate", str(scenario_path), "--measured", str(path), "--out", str(tmp_path / "out")],
         capture_output=True, text=True, cwd=repo,
     )  # fmt: skip
     assert run.returncode != 0

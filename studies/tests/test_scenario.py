@@ -9,7 +9,8 @@ import tomllib
 
 import pytest
 
-from dtd_studies import loads, scenario
+from dtd import scenario
+from dtd.studies import loads
 
 PAPER = "scenarios/trip_out_trapezoidal.toml"
 

@@ -6,7 +6,6 @@ import subprocess
 import sys
 import threading
 from ctypes import c_uint32, c_double
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,12 +13,10 @@ from fmpy import simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from fmu_slave import FMU, Messages, slave, start, vr
-
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import dtd_cli  # noqa: E402
-from hook_profiles import trapezoidal  # noqa: E402
+from dtd import ROOT, STRING_FMU as FMU, native
+from dtd.fmu import FmuError, Messages
+from dtd.paper_cases import Cases
+from dtd.hook_profiles import trapezoidal
 
 TRIP_OUT = """
 name = "trip out for the FMU comparison"
@@ -41,7 +38,7 @@ def dtd_run(tmp_path, interpolation, duration):
     """`dtd run` of the trip-out scenario with the given input interpolation and duration: its time series."""
     scenario = tmp_path / "trip.toml"
     scenario.write_text(TRIP_OUT.format(interpolation=interpolation, duration=duration))
-    return dtd_cli.run(scenario, tmp_path / "out")
+    return native.run(scenario, tmp_path / "out")
 
 
 def trip_signal(t):
@@ -77,14 +74,14 @@ def test_simulate_fmu_matches_dtd_run(tmp_path):
     np.testing.assert_allclose(result["hook_load"], reference["hook_load"], rtol=1e-3)
 
 
-def test_input_derivatives_match_dtd_linear_interpolation(tmp_path, unzipped, md):
+def test_input_derivatives_match_dtd_linear_interpolation(tmp_path, unpacked):
     duration = 15.0
     reference = dtd_run(tmp_path, "linear", duration)
     t = reference["time"]
     u = trip_signal(t)
-    fmu = slave(unzipped, md)
-    start(fmu, md)
-    hook, load = vr(md, "hook_displacement"), vr(md, "hook_load")
+    fmu = unpacked.instantiate()
+    fmu.start()
+    hook, load = unpacked.vr("hook_displacement"), unpacked.vr("hook_load")
     loads = [fmu.getReal([load])[0]]
     h = 0.01
     for k in range(len(t) - 1):
@@ -97,9 +94,9 @@ def test_input_derivatives_match_dtd_linear_interpolation(tmp_path, unzipped, md
     np.testing.assert_allclose(loads, reference["hook_load"], rtol=1e-3)
 
 
-def run_steps(fmu, md, steps, h=0.01, t0=0.0):
+def run_steps(fmu, steps, h=0.01, t0=0.0):
     """Steps a trip out at 0.5 m/s after 0.5 s from `t0` in steps `h`: the hook load after each step."""
-    hook, load = vr(md, "hook_displacement"), vr(md, "hook_load")
+    hook, load = fmu.vr("hook_displacement"), fmu.vr("hook_load")
     loads = []
     for k in range(steps):
         t = t0 + k * h
@@ -109,61 +106,61 @@ def run_steps(fmu, md, steps, h=0.01, t0=0.0):
     return loads
 
 
-def test_two_instances_side_by_side_are_independent(unzipped, md):
-    alone = slave(unzipped, md, "alone")
-    start(alone, md, {"mu_dynamic": 0.1, "mu_static": 0.15})
-    reference = run_steps(alone, md, 200)
+def test_two_instances_side_by_side_are_independent(unpacked):
+    alone = unpacked.instantiate("alone")
+    alone.start({"mu_dynamic": 0.1, "mu_static": 0.15})
+    reference = run_steps(alone, 200)
     alone.freeInstance()
 
-    a = slave(unzipped, md, "a")
-    b = slave(unzipped, md, "b")
-    start(a, md, {"mu_dynamic": 0.1, "mu_static": 0.15})
-    start(b, md, {"mu_dynamic": 0.3, "mu_static": 0.35})
+    a = unpacked.instantiate("a")
+    b = unpacked.instantiate("b")
+    a.start({"mu_dynamic": 0.1, "mu_static": 0.15})
+    b.start({"mu_dynamic": 0.3, "mu_static": 0.35})
     loads_a, loads_b = [], []
     for k in range(200):
-        loads_a += run_steps(a, md, 1, t0=k * 0.01)
-        loads_b += run_steps(b, md, 1, t0=k * 0.01)
+        loads_a += run_steps(a, 1, t0=k * 0.01)
+        loads_b += run_steps(b, 1, t0=k * 0.01)
     assert loads_a == reference, "interleaving with another instance changes nothing"
     assert loads_b[-1] > loads_a[-1] + 10e3, "more friction, more pick-up load"
     a.freeInstance()
     b.freeInstance()
 
 
-def test_steps_on_another_thread_than_instantiation(unzipped, md):
-    fmu = slave(unzipped, md, "threads")
-    start(fmu, md)
+def test_steps_on_another_thread_than_instantiation(unpacked):
+    fmu = unpacked.instantiate("threads")
+    fmu.start()
     results = []
-    worker = threading.Thread(target=lambda: results.extend(run_steps(fmu, md, 100)))
+    worker = threading.Thread(target=lambda: results.extend(run_steps(fmu, 100)))
     worker.start()
     worker.join()
     assert len(results) == 100 and all(math.isfinite(x) for x in results)
     fmu.freeInstance()
 
 
-def test_reset_returns_to_defaults(unzipped, md):
-    fmu = slave(unzipped, md)
-    start(fmu, md)
-    first = run_steps(fmu, md, 100)
+def test_reset_returns_to_defaults(unpacked):
+    fmu = unpacked.instantiate()
+    fmu.start()
+    first = run_steps(fmu, 100)
     fmu.reset()
-    start(fmu, md)
-    again = run_steps(fmu, md, 100)
+    fmu.start()
+    again = run_steps(fmu, 100)
     assert again == first
     fmu.freeInstance()
 
 
-def test_state_rollback_repeats_bit_identical(unzipped, md):
-    fmu = slave(unzipped, md)
-    start(fmu, md)
-    run_steps(fmu, md, 300)
+def test_state_rollback_repeats_bit_identical(unpacked):
+    fmu = unpacked.instantiate()
+    fmu.start()
+    run_steps(fmu, 300)
     state = fmu.getFMUstate()
-    ahead = run_steps(fmu, md, 100, t0=3.0)
+    ahead = run_steps(fmu, 100, t0=3.0)
     fmu.setFMUstate(state)
-    repeated = run_steps(fmu, md, 100, t0=3.0)
+    repeated = run_steps(fmu, 100, t0=3.0)
     assert repeated == ahead
     serialized = fmu.serializeFMUstate(state)
     restored = fmu.deSerializeFMUstate(serialized)
     fmu.setFMUstate(restored)
-    assert run_steps(fmu, md, 100, t0=3.0) == ahead
+    assert run_steps(fmu, 100, t0=3.0) == ahead
     fmu.freeFMUstate(state)
     fmu.freeFMUstate(restored)
     fmu.freeInstance()
@@ -176,46 +173,46 @@ def refused(call, messages, expected):
     assert expected in messages.text(), messages.text()
 
 
-def test_misuse_is_refused_with_a_message_and_the_instance_survives(unzipped, md):
+def test_misuse_is_refused_with_a_message_and_the_instance_survives(unpacked):
     messages = Messages()
-    fmu = slave(unzipped, md, messages=messages)
+    fmu = unpacked.instantiate(messages=messages)
     refused(lambda: fmu.doStep(0.0, 0.01), messages, "fmi2DoStep: Illegal call sequence")
     fmu.setupExperiment(startTime=0.0)
-    refused(lambda: fmu.setReal([vr(md, "pipe_id")], [float("nan")]), messages, "pipe_id = NaN m: outside the valid range [0, 1] m")
-    refused(lambda: fmu.setReal([vr(md, "segment_length")], [-9.0]), messages, "segment_length = -9 m: outside the valid range [0.1, 100] m")
-    refused(lambda: fmu.setReal([vr(md, "max_time_step")], [1e-300]), messages, "max_time_step = 1e-300 s: outside the valid range [1e-6, 0.1] s")
+    refused(lambda: fmu.setReal([unpacked.vr("pipe_id")], [float("nan")]), messages, "pipe_id = NaN m: outside the valid range [0, 1] m")
+    refused(lambda: fmu.setReal([unpacked.vr("segment_length")], [-9.0]), messages, "segment_length = -9 m: outside the valid range [0.1, 100] m")
+    refused(lambda: fmu.setReal([unpacked.vr("max_time_step")], [1e-300]), messages, "max_time_step = 1e-300 s: outside the valid range [1e-6, 0.1] s")
     refused(lambda: fmu.setReal([9999], [1.0]), messages, "unknown value reference 9999")
-    refused(lambda: fmu.setReal([vr(md, "hook_load")], [1.0]), messages, "is an output")
-    refused(lambda: fmu.setInteger([vr(md, "friction_model")], [7]), messages, "friction_model = 7")
+    refused(lambda: fmu.setReal([unpacked.vr("hook_load")], [1.0]), messages, "is an output")
+    refused(lambda: fmu.setInteger([unpacked.vr("friction_model")], [7]), messages, "friction_model = 7")
     fmu.enterInitializationMode()
-    fmu.setReal([vr(md, "pipe_id")], [0.2])  # above the OD: refused when the model is built
+    fmu.setReal([unpacked.vr("pipe_id")], [0.2])  # above the OD: refused when the model is built
     refused(fmu.exitInitializationMode, messages, "below the OD")
-    fmu.setReal([vr(md, "pipe_id")], [0.1])
-    fmu.setReal([vr(md, "max_time_step")], [0.01])
+    fmu.setReal([unpacked.vr("pipe_id")], [0.1])
+    fmu.setReal([unpacked.vr("max_time_step")], [0.01])
     refused(fmu.exitInitializationMode, messages, "CFL")
-    fmu.setReal([vr(md, "max_time_step")], [2e-4])
-    fmu.setString([vr(md, "survey_file")], ["missing.csv"])
+    fmu.setReal([unpacked.vr("max_time_step")], [2e-4])
+    fmu.setString([unpacked.vr("survey_file")], ["missing.csv"])
     refused(fmu.exitInitializationMode, messages, "missing.csv")
-    fmu.setString([vr(md, "survey_file")], [""])
+    fmu.setString([unpacked.vr("survey_file")], [""])
     fmu.exitInitializationMode()
-    refused(lambda: fmu.setReal([vr(md, "mu_dynamic")], [0.3]), messages, "`mu_dynamic`: Illegal call sequence")
-    refused(lambda: fmu.setReal([vr(md, "hook_displacement")], [float("inf")]), messages, "hook_displacement = inf")
+    refused(lambda: fmu.setReal([unpacked.vr("mu_dynamic")], [0.3]), messages, "`mu_dynamic`: Illegal call sequence")
+    refused(lambda: fmu.setReal([unpacked.vr("hook_displacement")], [float("inf")]), messages, "hook_displacement = inf")
     refused(lambda: fmu.doStep(0.0, -1.0), messages, "communicationStepSize = -1")
     refused(lambda: fmu.doStep(5.0, 0.01), messages, "differs from the FMU's time")
     # Still usable after all that.
-    loads = run_steps(fmu, md, 10)
+    loads = run_steps(fmu, 10)
     assert all(math.isfinite(x) for x in loads)
     fmu.terminate()
     fmu.freeInstance()
 
 
-def test_every_input_has_a_range_and_values_outside_it_are_refused(unzipped, md):
+def test_every_input_has_a_range_and_values_outside_it_are_refused(md, unpacked):
     """wob = 1e300 used to be taken: every Real input declares min/max, a value outside (or
     NaN, inf) is refused naming the input, its value and the range, both ends are taken,
     and a refused value changes nothing."""
     messages = Messages()
-    fmu = slave(unzipped, md, messages=messages)
-    start(fmu, md)
+    fmu = unpacked.instantiate(messages=messages)
+    fmu.start()
     inputs = [v for v in md.modelVariables if v.causality == "input" and v.type == "Real"]
     assert {"hook_displacement", "wob", "top_drive_speed", "torque_on_bit", "hook_velocity", "pump_rate"} <= {v.name for v in inputs}
     for v in inputs:
@@ -229,74 +226,74 @@ def test_every_input_has_a_range_and_values_outside_it_are_refused(unzipped, md)
         for end in (lo, hi):
             fmu.setReal([v.valueReference], [end])
         fmu.setReal([v.valueReference], [before])
-    loads = run_steps(fmu, md, 10)
+    loads = run_steps(fmu, 10)
     assert all(math.isfinite(x) for x in loads)
     fmu.terminate()
     fmu.freeInstance()
 
 
-def test_resource_survey_gives_the_profile_result(unzipped, md):
-    profile = slave(unzipped, md, "profile")
-    start(profile, md)
-    survey = slave(unzipped, md, "survey")
+def test_resource_survey_gives_the_profile_result(unpacked):
+    profile = unpacked.instantiate("profile")
+    profile.start()
+    survey = unpacked.instantiate("survey")
     survey.setupExperiment(startTime=0.0)
-    survey.setString([vr(md, "survey_file")], ["example_survey.csv"])
+    survey.setString([unpacked.vr("survey_file")], ["example_survey.csv"])
     survey.enterInitializationMode()
     survey.exitInitializationMode()
-    load = vr(md, "hook_load")
+    load = unpacked.vr("hook_load")
     a, b = profile.getReal([load])[0], survey.getReal([load])[0]
     assert abs(a - b) < 1e-6 * a
     profile.freeInstance()
     survey.freeInstance()
 
 
-def test_outputs_readable_in_initialization_mode(unzipped, md):
-    fmu = slave(unzipped, md)
+def test_outputs_readable_in_initialization_mode(md, unpacked):
+    fmu = unpacked.instantiate()
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     reals = [v.valueReference for v in md.modelVariables if v.type == "Real"]
     values = fmu.getReal(reals)
     assert all(math.isfinite(v) for v in values)
-    assert values[reals.index(vr(md, "hook_load"))] > 100e3
+    assert values[reals.index(unpacked.vr("hook_load"))] > 100e3
     fmu.exitInitializationMode()
     fmu.freeInstance()
 
 
-def test_null_pointers_are_refused(unzipped, md):
+def test_null_pointers_are_refused(unpacked):
     messages = Messages()
-    fmu = slave(unzipped, md, messages=messages)
-    start(fmu, md)
+    fmu = unpacked.instantiate(messages=messages)
+    fmu.start()
     refused(lambda: fmu.fmi2GetReal(fmu.component, None, 1, None), messages, "fmi2GetReal: vr is NULL")
     refused(lambda: fmu.fmi2DoStep(None, 0.0, 0.01, 1), messages, "")
-    vrs = (c_uint32 * 1)(vr(md, "hook_load"))
+    vrs = (c_uint32 * 1)(unpacked.vr("hook_load"))
     out = (c_double * 1)()
     assert fmu.fmi2GetReal(fmu.component, vrs, 1, out) == 0 and out[0] > 0
     fmu.freeInstance()
 
 
-def test_friction_states_output_lists_every_node(unzipped, md):
-    fmu = slave(unzipped, md)
-    start(fmu, md)
-    states = fmu.getString([vr(md, "friction_states")])[0].decode()
+def test_friction_states_output_lists_every_node(unpacked):
+    fmu = unpacked.instantiate()
+    fmu.start()
+    states = fmu.getString([unpacked.vr("friction_states")])[0].decode()
     # The 9 m mesh: nodes 0-110 (to 990 m) have both segments in the vertical section and
     # touch no wall; node 111 (999 m) shares the first build segment.
     kick_off = 1000 * 300 // 2700
     assert len(states) == 301
     assert states == "F" * kick_off + "S" * (301 - kick_off), states
-    run_steps(fmu, md, 300)
-    states = fmu.getString([vr(md, "friction_states")])[0].decode()
+    run_steps(fmu, 300)
+    states = fmu.getString([unpacked.vr("friction_states")])[0].decode()
     assert len(states) == 301 and set(states) <= set("SUDF") and "U" in states
     assert set(states[:kick_off]) == {"F"}, "no wall, no friction state"
     fmu.freeInstance()
 
 
-def test_a_string_left_at_rest_reports_rest(unzipped, md):
+def test_a_string_left_at_rest_reports_rest(unpacked):
     # Both inputs held at 0: the hook load stays constant, every node in wall contact
     # sticks (stick_fraction 1 throughout) and the contact-free vertical section is F, not
     # the U/D flicker of round-off velocities.
-    fmu = slave(unzipped, md)
-    start(fmu, md)
-    load_vr, stick_vr, states_vr = vr(md, "hook_load"), vr(md, "stick_fraction"), vr(md, "friction_states")
+    fmu = unpacked.instantiate()
+    fmu.start()
+    load_vr, stick_vr, states_vr = unpacked.vr("hook_load"), unpacked.vr("stick_fraction"), unpacked.vr("friction_states")
     initial = fmu.getReal([load_vr])[0]
     expected = fmu.getString([states_vr])[0].decode()
     assert "F" in expected and "S" in expected
@@ -309,27 +306,27 @@ def test_a_string_left_at_rest_reports_rest(unzipped, md):
     fmu.freeInstance()
 
 
-def test_suspicious_values_run_with_a_warning(unzipped, md):
+def test_suspicious_values_run_with_a_warning(unpacked):
     messages = Messages()
-    fmu = slave(unzipped, md, messages=messages)
+    fmu = unpacked.instantiate(messages=messages)
     fmu.setupExperiment(startTime=0.0)
     for name, value, words in [("mu_dynamic", 1.2, "suspicious"), ("mud_density", 9000.0, "heavier than steel")]:
-        status = fmu.fmi2SetReal(fmu.component, (c_uint32 * 1)(vr(md, name)), 1, (c_double * 1)(value))
+        status = fmu.fmi2SetReal(fmu.component, (c_uint32 * 1)(unpacked.vr(name)), 1, (c_double * 1)(value))
         assert status == 1, f"{name} = {value}: fmi2Warning expected, got {status}"
         assert f"{name} = {value:g}" in messages.text() and words in messages.text(), messages.text()
-    fmu.setReal([vr(md, "mu_static")], [1.3])
+    fmu.setReal([unpacked.vr("mu_static")], [1.3])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    loads = run_steps(fmu, md, 10)
+    loads = run_steps(fmu, 10)
     assert all(math.isfinite(x) for x in loads), "it runs"
     fmu.freeInstance()
 
 
-def test_a_step_too_long_for_the_work_bound_is_refused_and_changes_nothing(unzipped, md):
+def test_a_step_too_long_for_the_work_bound_is_refused_and_changes_nothing(unpacked):
     messages = Messages()
-    fmu = slave(unzipped, md, messages=messages)
-    start(fmu, md, {"max_time_step": 1e-6})
-    load = vr(md, "hook_load")
+    fmu = unpacked.instantiate(messages=messages)
+    fmu.start({"max_time_step": 1e-6})
+    load = unpacked.vr("hook_load")
     before = fmu.getReal([load])[0]
     # 1e4 s at 1e-6 s on 301 nodes: 3e12 node updates, beyond the 1e9 of one call.
     refused(lambda: fmu.doStep(0.0, 1e4), messages, "more than the 1e9 one call may take")
@@ -339,15 +336,15 @@ def test_a_step_too_long_for_the_work_bound_is_refused_and_changes_nothing(unzip
     fmu.freeInstance()
 
 
-def test_variable_step_sizes_and_off_grid_times(unzipped, md):
+def test_variable_step_sizes_and_off_grid_times(unpacked):
     # Reference: fixed 0.01 s steps. Variable: the same interval in steps of 0.004, 0.006,
     # 0.01, 0.0025 ... with the communication point accumulated as t += h (OMSimulator),
     # which drifts off the FMU's own time by rounding.
-    hook_vr, load_vr = vr(md, "hook_displacement"), vr(md, "hook_load")
+    hook_vr, load_vr = unpacked.vr("hook_displacement"), unpacked.vr("hook_load")
 
     def drive(steps):
-        fmu = slave(unzipped, md)
-        start(fmu, md)
+        fmu = unpacked.instantiate()
+        fmu.start()
         t, loads = 0.0, {}
         for h in steps:
             u0, u1 = trip_signal(np.array([t, t + h]))
@@ -368,59 +365,51 @@ def test_variable_step_sizes_and_off_grid_times(unzipped, md):
     assert worst < 5e-3, worst
 
 
-def test_string_file_from_resources_matches_dtd(tmp_path, unzipped, md):
-    fmu = slave(unzipped, md)
+def test_string_file_from_resources_matches_dtd(tmp_path, unpacked):
+    fmu = unpacked.instantiate()
     fmu.setupExperiment(startTime=0.0)
-    fmu.setString([vr(md, "string_file")], ["example_string.csv"])
-    fmu.setInteger([vr(md, "friction_model")], [1])  # static soft string
+    fmu.setString([unpacked.vr("string_file")], ["example_string.csv"])
+    fmu.setInteger([unpacked.vr("friction_model")], [1])  # static soft string
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    load = fmu.getReal([vr(md, "hook_load")])[0]
+    load = fmu.getReal([unpacked.vr("hook_load")])[0]
     fmu.freeInstance()
     scenario = tmp_path / "s.toml"
     scenario.write_text(
         'name = "x"\nduration = 1.0\n[model.string]\nstring_file = "%s"\n[hook]\nprofile = "still"\n'
         % (ROOT / "resources" / "example_string.csv")
     )
-    pick_up = dtd_cli.static_value(scenario, "pick-up")
+    pick_up = native.static_value(scenario, "pick-up")
     assert abs(load - pick_up) < 1e-4 * pick_up, (load, pick_up)
 
 
 BAD_SURVEY_IN_A_SUBPROCESS = """
 import sys
-from ctypes import byref
-from fmpy import read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-from fmpy.logging import addLoggerProxy
+from dtd.fmu import FmuError, Fmu, Messages
 
-unzipped, survey = sys.argv[1], sys.argv[2]
-md = read_model_description(unzipped)
-callbacks = fmi2CallbackFunctions()
-callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, category, message: print(message.decode()))
-addLoggerProxy(byref(callbacks))
-fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="DynamicTorqueDrag", instanceName="x")
-fmu.instantiate(callbacks=callbacks)
-fmu.setupExperiment(startTime=0.0)
-fmu.setString([next(v.valueReference for v in md.modelVariables if v.name == "survey_file")], [survey])
-fmu.enterInitializationMode()
-try:
-    fmu.exitInitializationMode()
-    print("ACCEPTED")
-except Exception:
-    print("REFUSED")
-fmu.freeInstance()
+path, survey = sys.argv[1], sys.argv[2]
+messages = Messages()
+with Fmu(path) as fmu:
+    instance = fmu.instantiate("x", messages)
+    try:
+        instance.start({"survey_file": survey})
+        print("ACCEPTED")
+    except FmuError:
+        print("REFUSED")
+    print(messages.text())
+    instance.fmu.freeInstance()
 """
 
 
 @pytest.mark.parametrize("md_value", ["3999999999999999999990", "1e9"])
-def test_absurd_survey_depth_is_refused_through_the_logger_and_nothing_reaches_stderr(tmp_path, unzipped, md_value):
+def test_absurd_survey_depth_is_refused_through_the_logger_and_nothing_reaches_stderr(tmp_path, md_value):
     # The fuzzer's finding: this survey made Mesh::new panic (capacity overflow) and the
     # panic and its backtrace went to the host's stderr; 1e9 m asked for 1e8 nodes.
     survey = tmp_path / "survey.csv"
     survey.write_text(f"md,inc,az\n0,0,0\n1000,0,0\n{md_value},80,200\n")
     env = {"RUST_BACKTRACE": "1", "PATH": "/usr/bin:/bin"}
     result = subprocess.run(
-        [sys.executable, "-c", BAD_SURVEY_IN_A_SUBPROCESS, unzipped, str(survey)],
+        [sys.executable, "-c", BAD_SURVEY_IN_A_SUBPROCESS, str(FMU), str(survey)],
         capture_output=True, text=True, timeout=120, env=env,
     )
     assert result.returncode == 0, result.stderr
@@ -429,15 +418,15 @@ def test_absurd_survey_depth_is_refused_through_the_logger_and_nothing_reaches_s
     assert f"{survey}:4: field `md`" in result.stdout and "0..=20000 m" in result.stdout, result.stdout
 
 
-def test_negative_wob_is_a_pull_on_the_bit_and_rounding_never_ends_a_run(unzipped, md):
+def test_negative_wob_is_a_pull_on_the_bit_and_rounding_never_ends_a_run(unpacked):
     # A stuck bit pulled with 50 kN in the frictionless paper's well: the hook carries the
     # pull on top of what it carries with the bit free (force balance, SPEC §8); a
     # master's -1e-3 N rounding is a free bit and never ends the run.
-    hook, wob, load = vr(md, "hook_displacement"), vr(md, "wob"), vr(md, "hook_load")
+    hook, wob, load = unpacked.vr("hook_displacement"), unpacked.vr("wob"), unpacked.vr("hook_load")
     loads = {}
     for value in [0.0, -1e-3, -50e3]:
-        fmu = slave(unzipped, md, f"wob{value}")
-        start(fmu, md, {"mu_static": 0.0, "mu_dynamic": 0.0, "wob": value})
+        fmu = unpacked.instantiate(f"wob{value}")
+        fmu.start({"mu_static": 0.0, "mu_dynamic": 0.0, "wob": value})
         for k in range(100):
             fmu.setReal([hook, wob], [0.0, value])
             fmu.doStep(k * 0.01, 0.01)
@@ -461,21 +450,21 @@ torque_on_bit = [0.0, 1000.0]
 """
 
 
-def test_rotation_through_the_fmu_matches_dtd_run(tmp_path, unzipped, md):
+def test_rotation_through_the_fmu_matches_dtd_run(tmp_path, unpacked):
     # The same turning start-up through the FMU's top_drive_speed and torque_on_bit inputs
     # (with their derivatives, as dtd's linear interpolation) and through `dtd run`.
     scenario = tmp_path / "turn.toml"
     scenario.write_text(TURNING)
     out = tmp_path / "turn"
-    reference = dtd_cli.run(scenario, out)
+    reference = native.run(scenario, out)
     assert (out / "torque.png").exists()
     t = reference["time"]
     speed = np.interp(t, [0.0, 2.0], [0.0, 2.0 * math.pi])
     tob = np.interp(t, [0.0, 2.0], [0.0, 1000.0])
-    fmu = slave(unzipped, md)
-    start(fmu, md)
-    inputs = [vr(md, "top_drive_speed"), vr(md, "torque_on_bit")]
-    outputs = [vr(md, name) for name in ["surface_torque", "bit_rotary_speed", "string_twist", "hook_load"]]
+    fmu = unpacked.instantiate()
+    fmu.start()
+    inputs = [unpacked.vr("top_drive_speed"), unpacked.vr("torque_on_bit")]
+    outputs = [unpacked.vr(name) for name in ["surface_torque", "bit_rotary_speed", "string_twist", "hook_load"]]
     rows = [fmu.getReal(outputs)]
     h = 0.01
     for k in range(len(t) - 1):
@@ -491,24 +480,24 @@ def test_rotation_through_the_fmu_matches_dtd_run(tmp_path, unzipped, md):
         np.testing.assert_allclose(rows[:, column], reference[name], rtol=1e-6, atol=1e-6, err_msg=name)
 
 
-def test_bit_depth_friction_intervals_and_limits_through_the_fmu(unzipped, md):
+def test_bit_depth_friction_intervals_and_limits_through_the_fmu(unpacked):
     """Issue 11's parameters and outputs reach the model: a string hanging to 1200 m in the
     paper's well carries what it carries in a well cut at 1200 m; a shoe with equal cased and
     open factors changes nothing; sliding at WOB 100 kN buckles helically above the kick-off
     (tests/engineering.rs has the physics)."""
 
     def initial(parameters, integers=None):
-        fmu = slave(unzipped, md)
+        fmu = unpacked.instantiate()
         fmu.setupExperiment(startTime=0.0)
         for name, value in parameters.items():
-            fmu.setReal([vr(md, name)], [value])
+            fmu.setReal([unpacked.vr(name)], [value])
         for name, value in (integers or {}).items():
-            fmu.setInteger([vr(md, name)], [value])
+            fmu.setInteger([unpacked.vr(name)], [value])
         fmu.enterInitializationMode()
         fmu.exitInitializationMode()
         names = ["hook_load", "buckling_margin_min", "buckling_margin_md", "max_utilisation", "max_utilisation_md"]
-        values = dict(zip(names, fmu.getReal([vr(md, n) for n in names])))
-        values["helically_buckled"] = fmu.getBoolean([vr(md, "helically_buckled")])[0]
+        values = dict(zip(names, fmu.getReal([unpacked.vr(n) for n in names])))
+        values["helically_buckled"] = fmu.getBoolean([unpacked.vr("helically_buckled")])[0]
         fmu.freeInstance()
         return values
 
@@ -551,7 +540,7 @@ ramp_time = 2.0
 BIT_OUTPUTS = ["hook_load", "wob_downhole", "rop", "hole_depth", "bit_torque", "bit_rotary_speed", "surface_torque"]
 
 
-def test_bit_on_bottom_through_the_fmu_matches_dtd_run(tmp_path, unzipped, md):
+def test_bit_on_bottom_through_the_fmu_matches_dtd_run(tmp_path, unpacked):
     # The paper's well, sliding (the mud motor turns the bit, the string does not turn):
     # the hook lowers the bit onto a bottom 0.2 m below it and drills into a hard formation.
     # Through the FMU's bit parameters (set by name, the Enumeration by its item) and
@@ -560,19 +549,19 @@ def test_bit_on_bottom_through_the_fmu_matches_dtd_run(tmp_path, unzipped, md):
     # Python differs by 1e-14 m, and stick/slip decisions grow that into kN within 10 s.
     scenario = tmp_path / "on_bottom.toml"
     scenario.write_text(ON_BOTTOM)
-    reference = dtd_cli.run(scenario, tmp_path / "on_bottom")
+    reference = native.run(scenario, tmp_path / "on_bottom")
     t, u = reference["time"], reference["hook_displacement"]
-    fmu = slave(unzipped, md)
+    fmu = unpacked.instantiate()
     fmu.setupExperiment(startTime=0.0)
-    fmu.setInteger([vr(md, "initial_friction"), vr(md, "bit_model")], [3, 2])
-    fmu.setBoolean([vr(md, "fluid_enabled")], [False])
-    fmu.setReal([vr(md, "bottom_offset"), vr(md, "specific_energy")], [0.2, 4e8])
+    fmu.setInteger([unpacked.vr("initial_friction"), unpacked.vr("bit_model")], [3, 2])
+    fmu.setBoolean([unpacked.vr("fluid_enabled")], [False])
+    fmu.setReal([unpacked.vr("bottom_offset"), unpacked.vr("specific_energy")], [0.2, 4e8])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    outputs = [vr(md, name) for name in BIT_OUTPUTS]
-    on_bottom = vr(md, "on_bottom")
+    outputs = [unpacked.vr(name) for name in BIT_OUTPUTS]
+    on_bottom = unpacked.vr("on_bottom")
     rows, tagged = [fmu.getReal(outputs)], [fmu.getBoolean([on_bottom])[0]]
-    hook, h = vr(md, "hook_displacement"), 0.01
+    hook, h = unpacked.vr("hook_displacement"), 0.01
     for k in range(len(t) - 1):
         fmu.setReal([hook], [u[k]])
         fmu.setRealInputDerivatives([hook], [1], [(u[k + 1] - u[k]) / h])
@@ -590,25 +579,25 @@ def test_bit_on_bottom_through_the_fmu_matches_dtd_run(tmp_path, unzipped, md):
         np.testing.assert_array_equal(rows[:, column], reference[name], err_msg=name)
 
 
-def test_prescribed_bit_reports_its_inputs_and_the_integer_twins_set_the_enumerations(unzipped, md):
+def test_prescribed_bit_reports_its_inputs_and_the_integer_twins_set_the_enumerations(md, unpacked):
     # Prescribed (the default): the bit outputs are the inputs, the hole does not deepen.
-    fmu = slave(unzipped, md)
-    start(fmu, md)
-    inputs = [vr(md, "wob"), vr(md, "torque_on_bit")]
-    outputs = [vr(md, n) for n in ["wob_downhole", "bit_torque", "rop", "hole_depth", "bit_velocity"]]
+    fmu = unpacked.instantiate()
+    fmu.start()
+    inputs = [unpacked.vr("wob"), unpacked.vr("torque_on_bit")]
+    outputs = [unpacked.vr(n) for n in ["wob_downhole", "bit_torque", "rop", "hole_depth", "bit_velocity"]]
     for k, (w, tob) in enumerate([(50e3, 2e3), (-1e3, 0.0), (0.0, 0.0)]):
         fmu.setReal(inputs, [w, tob])
         fmu.doStep(k * 0.01, 0.01)
         wob_downhole, bit_torque, rop, hole_depth, _ = fmu.getReal(outputs)
         assert (wob_downhole, bit_torque, rop, hole_depth) == (w, tob, 0.0, 2700.0)
-        assert fmu.getBoolean([vr(md, "on_bottom")])[0] == (w > 0)
+        assert fmu.getBoolean([unpacked.vr("on_bottom")])[0] == (w > 0)
     fmu.freeInstance()
     # Each Enumeration's Integer twin (for OSP libcosim) is the same value.
     twins = {"friction_model": 4, "initial_friction": 3, "top_drive_model": 2, "bit_model": 2}
     assert {v.name: v.type for v in md.modelVariables if v.name in twins} == dict.fromkeys(twins, "Enumeration")
     for name, item in twins.items():
         messages = Messages()
-        fmu = slave(unzipped, md, messages=messages)
+        fmu = unpacked.instantiate(messages=messages)
         index = next(v for v in md.modelVariables if v.name == f"{name}_index")
         enumeration = next(v for v in md.modelVariables if v.name == name)
         assert index.type == "Integer" and (index.min, index.max) == (enumeration.min, enumeration.max)
@@ -616,10 +605,39 @@ def test_prescribed_bit_reports_its_inputs_and_the_integer_twins_set_the_enumera
         fmu.setupExperiment(startTime=0.0)
         fmu.setInteger([index.valueReference], [item])
         fmu.enterInitializationMode()
-        assert fmu.getInteger([vr(md, name)]) == [item]
-        fmu.setInteger([vr(md, name)], [1])
+        assert fmu.getInteger([unpacked.vr(name)]) == [item]
+        fmu.setInteger([unpacked.vr(name)], [1])
         assert fmu.getInteger([index.valueReference]) == [1]
         with pytest.raises(FMICallException):
             fmu.setInteger([index.valueReference], [0])
         assert f"{name}_index = 0: outside the valid range" in messages.text()
         fmu.freeInstance()
+
+
+def test_every_enumeration_is_set_by_the_item_names_of_its_own_type(unpacked):
+    # The driver takes the items from each variable's declared type in the model
+    # description. The scripts' old driver (scripts/dtd_fmu.py) looked every Enumeration
+    # but friction_model up in initial_friction's items: top_drive_model = "speed_controlled"
+    # and both bit_model items were a KeyError there.
+    enumerations = [n for n, v in unpacked.vars.items() if v.type == "Enumeration" and v.causality == "parameter"]
+    assert {"friction_model", "initial_friction", "top_drive_model", "bit_model"} <= set(enumerations)
+    for name in enumerations:
+        items = unpacked.items(name)
+        assert len(items) >= 2, name
+        for item, value in items.items():
+            fmu = unpacked.instantiate(f"{name}.{item}")
+            fmu.setupExperiment(startTime=0.0)
+            fmu.set(name, item)
+            fmu.enterInitializationMode()
+            assert fmu.get(name) == value, (name, item)
+            fmu.freeInstance()
+    fmu = unpacked.instantiate()
+    with pytest.raises(FmuError, match=r"`top_drive_model` = 'pick_up': allowed are kinematic, speed_controlled"):
+        fmu.set("top_drive_model", "pick_up")
+    fmu.freeInstance()
+    # Through the scripts' case runner: the speed-controlled drive and the on-bottom bit
+    # by name, 1 m off bottom and at rest, hang the string as the defaults do.
+    with Cases(FMU) as cases:
+        default = cases.initial_hook_load({})
+        named = {"top_drive_model": "speed_controlled", "bit_model": "on_bottom", "bottom_offset": 1.0}
+        assert cases.initial_hook_load(named) == pytest.approx(default, rel=1e-9)

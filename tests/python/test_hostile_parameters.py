@@ -46,8 +46,9 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-FMUS = {name: ROOT / "target" / "fmu" / f"{name}.fmu" for name in ("DynamicTorqueDrag", "Drawworks")}
+from dtd import DRAWWORKS_FMU, STRING_FMU
+
+FMUS = {"DynamicTorqueDrag": STRING_FMU, "Drawworks": DRAWWORKS_FMU}
 GRAVITY = 9.81
 DRAWWORKS_HOOK_LOAD_N = 400e3
 REST_STEPS, HOIST_STEPS, HOIST_SPEED = 10, 50, -0.5  # steps of STEP_SIZE; m/s, + down
@@ -100,31 +101,26 @@ def decode(x, kind):
 
 def worker(cases_file):
     """Runs the cases of `cases_file`, printing one JSON line per case start and result."""
-    from ctypes import byref
-
-    from fmpy import extract, read_model_description
     from fmpy.fmi1 import FMICallException
-    from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
-    from fmpy.logging import addLoggerProxy
+
+    from dtd.fmu import Fmu, Messages
 
     loaded = {}
 
     def load(fmu):
         if fmu not in loaded:
-            md = read_model_description(str(FMUS[fmu]))
-            loaded[fmu] = (md, extract(str(FMUS[fmu])), {v.name: v for v in md.modelVariables})
+            loaded[fmu] = Fmu(FMUS[fmu])
         return loaded[fmu]
 
-    lines = []
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: lines.append(msg.decode(errors="replace")))
-    addLoggerProxy(byref(callbacks))
+    messages = Messages()
+    lines = messages.lines
 
     for i, case in enumerate(json.loads(Path(cases_file).read_text())):
         print(json.dumps(dict(start=i)), flush=True)
         lines.clear()
-        md, folder, by_name = load(case["fmu"])
-        outputs = [v for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+        unpacked = load(case["fmu"])
+        by_name = unpacked.vars
+        outputs = [v for v in unpacked.md.modelVariables if v.causality == "output" and v.type == "Real"]
 
         def read():
             return dict(zip([v.name for v in outputs], fmu.getReal([v.valueReference for v in outputs])))
@@ -133,20 +129,16 @@ def worker(cases_file):
             for k in range(count):
                 fmu.doStep((start + k) * STEP_SIZE, STEP_SIZE)
 
-        var = by_name[case["name"]]
         value = decode(case["value"], case["type"])
-        fmu = FMU2Slave(guid=md.guid, unzipDirectory=folder, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="hostile")
-        fmu.instantiate(callbacks=callbacks)
+        fmu = unpacked.instantiate("hostile", messages)
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
-        setter = {"Real": fmu.setReal, "Integer": fmu.setInteger, "Enumeration": fmu.setInteger,
-                  "Boolean": fmu.setBoolean, "String": fmu.setString}[case["type"]]
         drawworks = case["fmu"] == "Drawworks"
         result = dict(case=i, outcome=None, messages=None, initial=None, rest=None, final=None)
         try:
             if drawworks and case["name"] != "hook_load":
                 fmu.setReal([by_name["hook_load"].valueReference], [DRAWWORKS_HOOK_LOAD_N])
-            setter([var.valueReference], [value])
+            fmu.set(case["name"], value)
         except FMICallException:
             result["outcome"] = "refused at set"
         if result["outcome"] is None:

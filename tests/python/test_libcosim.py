@@ -9,7 +9,7 @@ from libcosimpy.CosimManipulator import CosimManipulator
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-from fmu_slave import FMU, slave, start, vr
+from dtd import STRING_FMU as FMU
 
 STEP = 0.01
 STEPS = 600
@@ -20,22 +20,22 @@ def hook(t):
     return -0.5 * max(0.0, t - 1.0)
 
 
-def test_libcosim_hook_load_equals_fmpy(unzipped, md):
+def test_libcosim_hook_load_equals_fmpy(unpacked):
     execution = CosimExecution.from_step_size(step_size=int(STEP * 1e9))
     index = execution.add_local_slave(CosimLocalSlave(fmu_path=str(FMU), instance_name="dtd"))
     manipulator = CosimManipulator.create_override()
     observer = CosimObserver.create_last_value()
     assert execution.add_manipulator(manipulator)
     assert execution.add_observer(observer)
-    hook_vr, load_vr = vr(md, "hook_displacement"), vr(md, "hook_load")
+    hook_vr, load_vr = unpacked.vr("hook_displacement"), unpacked.vr("hook_load")
     cosim = []
     for k in range(STEPS):
         manipulator.slave_real_values(index, [hook_vr], [hook(k * STEP)])
         assert execution.step(), f"libcosim step {k} failed"
         cosim.append(observer.last_real_values(index, [load_vr])[0])
 
-    fmu = slave(unzipped, md)
-    start(fmu, md)
+    fmu = unpacked.instantiate()
+    fmu.start()
     reference = []
     for k in range(STEPS):
         fmu.setReal([hook_vr], [hook(k * STEP)])

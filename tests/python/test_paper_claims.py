@@ -2,16 +2,12 @@
 fmpy and asserted. Where the model departs from the paper, the test asserts what the model
 does and docs/validation.md gives the evidence."""
 
-import sys
 from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-from dtd_fmu import Fmu  # noqa: E402
-from paper_cases import HOOK_STOPS, RAMP, STOP, TRIP, drilling, oscillation, stable, trip  # noqa: E402
+from dtd.paper_cases import HOOK_STOPS, RAMP, STOP, TRIP, Cases, drilling, oscillation, stable, trip
 
 # The friction factor the paper's WOB 100 -> 50 kN difference implies (docs/validation.md).
 PAPER_MU = 0.2
@@ -20,7 +16,7 @@ PAPER_MU = 0.2
 @pytest.fixture(scope="module")
 def run():
     """Runs a trip or drilling case through the FMU, once per set of arguments."""
-    fmu = Fmu()
+    fmu = Cases()
 
     @lru_cache(maxsize=None)
     def cached(kind, *args):

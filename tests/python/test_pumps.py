@@ -2,32 +2,25 @@
 gives what `dtd run` gives for the scenario's pump profile, the pressures are outputs, and
 a state rolled back across a pump change restores the pumps-off results."""
 
-import sys
-from pathlib import Path
-
 import numpy as np
 from fmpy.fmi1 import FMICallException
 import pytest
 
-from fmu_slave import Messages
-
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import dtd_cli  # noqa: E402
-from dtd_fmu import Fmu  # noqa: E402
-import pumps  # noqa: E402
+from dtd import native, pumps
+from dtd.fmu import Messages
+from dtd.paper_cases import Cases
 
 
 @pytest.fixture(scope="module")
 def fmu():
     """The built FMU, unpacked once for the module."""
-    f = Fmu()
+    f = Cases()
     yield f
     f.close()
 
 
 def test_pump_profile_through_the_fmu_input_matches_dtd_run(tmp_path, fmu):
-    reference = dtd_cli.run(pumps.SCENARIO, tmp_path / "out")
+    reference = native.run(pumps.SCENARIO, tmp_path / "out")
     parameters, hook, pump, duration, _ = pumps.load()
     result = fmu.run(parameters, hook, lambda t: 0 * t, duration, pump=pump)
     np.testing.assert_allclose(reference["time"], result.time, atol=1e-9)
@@ -43,7 +36,7 @@ def test_rollback_across_a_pump_change(fmu):
     # Own callbacks: fmpy's logger proxy is process-global and may still point at the
     # callbacks of an earlier test's (freed) logger.
     messages = Messages()
-    f = fmu.instantiate({"friction_model": "static"}, callbacks=messages.callbacks)
+    f = fmu.started({"friction_model": "static"}, messages=messages)
     outs = [fmu.vr(n) for n in ("hook_load", "standpipe_pressure", "bottom_hole_pressure", "pump_rate")]
     f.doStep(0.0, 0.01)
     before = f.getReal(outs)
@@ -69,8 +62,7 @@ def test_a_standpipe_pressure_beyond_any_rig_rating_runs_with_a_warning(fmu):
     # 7500 psi (51.7 MPa) rating of the largest rig mud systems.
     bit_drop = 1100 * 0.03**2 / (2 * 0.95**2 * 1e-4**2)
     messages = Messages()
-    f = fmu.instantiate({"friction_model": "static", "bit_nozzle_area": 1e-4, "pump_rate": 0.03},
-                        callbacks=messages.callbacks)
+    f = fmu.started({"friction_model": "static", "bit_nozzle_area": 1e-4, "pump_rate": 0.03}, messages=messages)
     warned = [m for m in messages.lines if "standpipe_pressure = " in m]
     assert len(warned) == 1 and "above the 5.171e7 Pa (7500 psi) rating" in warned[0], messages.lines
     spp = f.getReal([fmu.vr("standpipe_pressure")])[0]
@@ -92,8 +84,7 @@ def test_a_standpipe_pressure_beyond_any_rig_rating_runs_with_a_warning(fmu):
     f.freeInstance()
     # A rig's pressure (10x the nozzle area: 0.55 MPa at the bit) runs without a warning.
     quiet = Messages()
-    f = fmu.instantiate({"friction_model": "static", "bit_nozzle_area": 1e-3, "pump_rate": 0.03},
-                        callbacks=quiet.callbacks)
+    f = fmu.started({"friction_model": "static", "bit_nozzle_area": 1e-3, "pump_rate": 0.03}, messages=quiet)
     assert f.fmi2DoStep(f.component, 0.0, 0.01, 1) == 0
     assert 0 < f.getReal([fmu.vr("standpipe_pressure")])[0] < 51.7e6
     assert not [m for m in quiet.lines if "standpipe" in m], quiet.lines

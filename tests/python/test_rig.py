@@ -5,27 +5,19 @@ closed loop is the open-loop one for the same hook motion; bad input to the Draw
 is refused through the logger without a crash."""
 
 import math
-import sys
 import zipfile
 from pathlib import Path
 
 import fmpy
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
+from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 from lxml import etree
 
-from test_fmu import Messages
-
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "scripts"))
-import rig_masters  # noqa: E402
-
-DRAWWORKS = ROOT / "target" / "fmu" / "Drawworks.fmu"
-STRING = ROOT / "target" / "fmu" / "DynamicTorqueDrag.fmu"
+from dtd import DRAWWORKS_FMU as DRAWWORKS, STRING_FMU as STRING, rig_masters
+from dtd.fmu import Fmu, Messages
 
 
 @pytest.fixture(scope="module")
@@ -125,15 +117,10 @@ def test_closed_loop_equals_open_loop(runs, tmp_path):
     coupled = runs[("libcosim", 5)]
     assert not isinstance(coupled, BaseException), coupled
     h = 0.005
-    md = read_model_description(str(STRING))
-    refs = {v.name: v.valueReference for v in md.modelVariables}
-    unzipped = extract(str(STRING), str(tmp_path / "string"))
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="DynamicTorqueDrag", instanceName="alone")
-    fmu.instantiate()
-    fmu.setupExperiment(startTime=0.0)
-    fmu.setBoolean([refs["use_hook_velocity"], refs["fluid_enabled"]], [True, True])
-    fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
+    string = Fmu(STRING, folder=tmp_path)
+    refs = {name: v.valueReference for name, v in string.vars.items()}
+    fmu = string.instantiate("alone")
+    fmu.start({"use_hook_velocity": True, "fluid_enabled": True})
     x, v = 0.0, 0.0  # at rest at the start
     alone = []
     for k, row in enumerate(coupled):
@@ -270,11 +257,9 @@ def test_vibrating_wob_on_bottom_in_libcosim_equals_the_native_rig():
 
 
 def drawworks_slave(tmp_path, messages):
-    md = read_model_description(str(DRAWWORKS))
-    unzipped = extract(str(DRAWWORKS), str(tmp_path / "drawworks"))
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="Drawworks", instanceName="dw")
-    fmu.instantiate(callbacks=messages.callbacks)
-    return fmu, {v.name: v.valueReference for v in md.modelVariables}
+    """An instance of the Drawworks FMU logging into `messages`, and its value references by name."""
+    drawworks = Fmu(DRAWWORKS, folder=tmp_path)
+    return drawworks.instantiate("dw", messages), {name: v.valueReference for name, v in drawworks.vars.items()}
 
 
 def test_impossible_drawworks_parameters_are_refused_through_the_logger(tmp_path):

@@ -9,7 +9,7 @@ torque (`bit_friction = 0`), and writes, per case, what the driller sees (hook l
 weight indicator's surface WOB) and what the bit sees (downhole WOB, ROP, bit torque),
 averaged over the last 60 s (60 whole cycles):
 
-    .venv/bin/python scripts/vibrating_wob.py [--out docs/figures]
+    .venv/bin/python -m dtd.vibrating_wob [--out docs/figures]
 
 -> drilling_vibrating_wob.csv and drilling_vibrating_wob.png.
 """
@@ -25,8 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-DTD = ROOT / "target" / "release" / "dtd"
+from . import DTD, ROOT
+
 SCENARIO = ROOT / "scenarios" / "rig" / "vibrating_wob.toml"
 # (oscillating force [N], bit_friction or None for the scenario's)
 CASES = [(0.0, None), (25e3, None), (50e3, None), (50e3, 0.0)]

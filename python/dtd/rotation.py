@@ -1,7 +1,7 @@
 """Regenerates the figures and numbers of docs/rotation.md: runs `dtd run` on the rotation
 scenarios (scenarios/rotation/) and their non-turning counterparts, and plots them.
 
-Usage: .venv/bin/python scripts/rotation.py   (after `cargo build --release --bins`)
+Usage: .venv/bin/python -m dtd.rotation   (after `cargo build --release --bins`)
 """
 
 import json
@@ -10,18 +10,16 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
+from .figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
 import matplotlib.pyplot as plt  # noqa: E402
-import dtd_cli  # noqa: E402
-from dtd_cli import ROOT  # noqa: E402
+from . import ROOT, native  # noqa: E402
 
 RPM = 30.0 / math.pi
 
 
 def static_torque(scenario):
     """The soft-string rotating surface torque `dtd static` prints [N·m]."""
-    return dtd_cli.static_value(ROOT / scenario, "rotating surface torque")
+    return native.static_value(ROOT / scenario, "rotating surface torque")
 
 
 def window(series, key, start):
@@ -82,7 +80,7 @@ def main():
             "as_narrow": "scenarios/rotation/aarsnes_shor_well_b.toml",
             "as_wide": "scenarios/rotation/aarsnes_shor_well_b_wide_band.toml",
         }
-        s = {name: dtd_cli.run(ROOT / path, tmp / name) for name, path in cases.items()}
+        s = {name: native.run(ROOT / path, tmp / name) for name, path in cases.items()}
 
     # Drilling: sliding versus rotating.
     fig, ax = plt.subplots(3, 1, figsize=(10, 10), sharex=True)

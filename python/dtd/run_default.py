@@ -1,7 +1,7 @@
 """Runs the FMU on the default case (the paper's trip out, trapezoidal hook motion)
 through fmpy and writes hook_load.csv and hook_load.png into the output folder.
 
-Usage: run_default.py <fmu> <output folder>"""
+Usage: python -m dtd.run_default <fmu> <output folder>"""
 
 import sys
 from pathlib import Path
@@ -13,8 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from fmpy import simulate_fmu
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from hook_profiles import trapezoidal  # noqa: E402
+from .hook_profiles import trapezoidal
 
 # Trip out 10 m: accelerate 2 s, cruise, decelerate 2 s, between t = 5 s and 25 s.
 DISTANCE, START, DURATION, RAMP, STOP, STEP = -10.0, 5.0, 20.0, 2.0, 60.0, 0.01

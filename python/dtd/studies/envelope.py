@@ -13,7 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from .fmu import Trip  # noqa: E402
+from .model import Trip  # noqa: E402
 from .loads import depth_parameters  # noqa: E402
 
 COLUMNS = [

@@ -2,32 +2,27 @@
 `pump_rate` input: the scenario scenarios/trip_out_pumps.toml, and the same trip with the
 pumps off for reference. Writes docs/figures/pumps_trip_out.png and .csv."""
 
-import sys
 import tomllib
-from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
+from .figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
 import matplotlib.pyplot as plt  # noqa: E402
-from dtd_fmu import ROOT, Fmu  # noqa: E402
-from hook_profiles import trapezoidal  # noqa: E402
+from . import ROOT, scenario  # noqa: E402
+from .fmu import Description  # noqa: E402
+from .hook_profiles import trapezoidal  # noqa: E402
+from .paper_cases import Cases  # noqa: E402
 
 SCENARIO = ROOT / "scenarios" / "trip_out_pumps.toml"
 
 
 def load(path=SCENARIO):
-    """Parameters, hook(t), pump(t) and duration of the scenario (trapezoidal hook)."""
+    """FMU parameters (named as the model description names them), hook(t), pump(t),
+    duration and name of the scenario (trapezoidal hook)."""
     s = tomllib.loads(path.read_text())
+    parameters = scenario.load(path, Description().has).parameters
     hook = s["hook"]
     assert hook["profile"] == "trapezoidal"
-    friction = s["model"]["friction"]
-    parameters = {
-        "friction_model": friction["model"],
-        "initial_friction": friction["initial"],
-        "bit_nozzle_area": s["model"]["fluid"]["bit_nozzle_area"],
-    }
     args = (hook["distance"], hook["start"], hook["duration"], hook["ramp_time"])
     pump = s["pump"]
     return (
@@ -42,7 +37,7 @@ def load(path=SCENARIO):
 def main():
     """Runs the trip with the pumps as scheduled and off; writes the figure and the CSV."""
     parameters, hook, pump, duration, name = load()
-    fmu = Fmu()
+    fmu = Cases()
     try:
         on = fmu.run(parameters, hook, lambda t: 0 * t, duration, pump=pump)
         off = fmu.run(parameters, hook, lambda t: 0 * t, duration)

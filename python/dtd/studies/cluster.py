@@ -13,7 +13,7 @@ from distributed import Client, LocalCluster, as_completed, get_worker
 from distributed.diagnostics.plugin import WorkerPlugin
 from tqdm import tqdm
 
-from .fmu import Model
+from .model import Model
 
 #: Seconds to wait for the first worker of an external cluster.
 WORKER_TIMEOUT_S = 60

@@ -5,9 +5,11 @@ import argparse
 import sys
 from pathlib import Path
 
-from . import broomstick, calibrate, envelope, measured, scenario
+from .. import scenario
+from . import broomstick, calibrate, envelope, measured
 from .cluster import Cluster
-from .fmu import DEFAULT_FMU, Description, FmuError
+from .. import STRING_FMU
+from ..fmu import Description, FmuError
 from .loads import StudyError
 
 
@@ -50,7 +52,7 @@ def parser():
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("scenario", type=Path, help="scenario TOML (as for `dtd run`)")
     common.add_argument("--out", type=Path, required=True, help="output folder")
-    common.add_argument("--fmu", type=Path, default=DEFAULT_FMU, help="the FMU (default: target/fmu/DynamicTorqueDrag.fmu)")
+    common.add_argument("--fmu", type=Path, default=STRING_FMU, help="the FMU (default: target/fmu/DynamicTorqueDrag.fmu)")
     common.add_argument("--scheduler", help="address of an existing Dask scheduler, tcp://HOST:PORT (default: a local cluster)")
     common.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
     sub = p.add_subparsers(dest="study", required=True)

@@ -6,8 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-DTD = ROOT / "target" / "release" / "dtd"
+from . import DTD
 
 
 def run(scenario, out):

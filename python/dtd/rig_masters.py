@@ -18,16 +18,15 @@ Drilling on bottom (`DRILLING_SSP`, target/fmu/Drilling.ssp, the case of
 `DRILLING_SCENARIO`) runs the same way with `DRILLING_RECORDED`; `--rpm` turns the top
 drive (`rotating_drilling_scenario`), `--tag` tags bottom with the lever, `--vibrating` runs
 the paper's vibrating WOB on bottom (`VIBRATING_SCENARIO`):
-    .venv/bin/python scripts/rig_masters.py --drilling [--rpm 60 | --tag | --vibrating] [--out docs/figures/drilling_cosim]
+    .venv/bin/python -m dtd.rig_masters --drilling [--rpm 60 | --tag | --vibrating] [--out docs/figures/drilling_cosim]
 
 Run as a script to write the co-simulation error table:
-    .venv/bin/python scripts/rig_masters.py [--out docs/figures/rig_cosim]
+    .venv/bin/python -m dtd.rig_masters [--out docs/figures/rig_cosim]
 """
 
 import argparse
 import csv
 import math
-import shutil
 import subprocess
 import tempfile
 import tomllib
@@ -38,11 +37,12 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-SSP = ROOT / "target" / "fmu" / "Rig.ssp"
-DTD = ROOT / "target" / "release" / "dtd"
+from . import DTD, FMU_DIR, ROOT
+from .fmu import Fmu
+
+SSP = FMU_DIR / "Rig.ssp"
 SCENARIO = ROOT / "scenarios" / "rig" / "pull_stand.toml"
-DRILLING_SSP = ROOT / "target" / "fmu" / "Drilling.ssp"
+DRILLING_SSP = FMU_DIR / "Drilling.ssp"
 DRILLING_SCENARIO = ROOT / "scenarios" / "rig" / "autodriller_sliding.toml"
 # Tagging bottom on Drilling.ssp: the driller's lever (control_mode_index 1 =
 # speed_command) and the pumps off (no motor), as scenarios/rig/tag_bottom.toml.
@@ -179,46 +179,25 @@ def read_ssp(ssp, folder):
 
 
 class FmpySlave:
-    """One FMU of the system in fmpy, addressed by variable name."""
+    """One FMU of the system in fmpy (the `dtd.fmu` driver), addressed by variable name."""
 
     def __init__(self, folder, component):
-        from fmpy import extract, read_model_description
-        from fmpy.fmi2 import FMU2Slave
-
-        fmu = str(Path(folder) / component.source)
-        self.md = read_model_description(fmu)
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.unzipped = extract(fmu)
-        self.fmu = FMU2Slave(
-            guid=self.md.guid,
-            unzipDirectory=self.unzipped,
-            modelIdentifier=self.md.coSimulation.modelIdentifier,
-            instanceName=component.name,
-        )
-        self.fmu.instantiate()
+        self.unpacked = Fmu(Path(folder) / component.source, folder=folder)
+        self.instance = self.unpacked.instantiate(component.name)
+        self.fmu = self.instance.fmu
         self.fmu.setupExperiment(startTime=0.0)
         for name, (kind, value) in component.parameters.items():
             self.set(name, {"Real": float, "Integer": int, "Boolean": lambda s: s == "true"}[kind](value))
 
     def set(self, name, value):
-        v = self.vars[name]
-        if v.type == "Real":
-            self.fmu.setReal([v.valueReference], [float(value)])
-        elif v.type == "Boolean":
-            self.fmu.setBoolean([v.valueReference], [bool(value)])
-        else:
-            self.fmu.setInteger([v.valueReference], [int(value)])
+        self.instance.set(name, value)
 
     def get(self, name):
-        v = self.vars[name]
-        if v.type == "Boolean":
-            return self.fmu.getBoolean([v.valueReference])[0]
-        return self.fmu.getReal([v.valueReference])[0]
+        return self.instance.get(name)
 
     def free(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-        shutil.rmtree(self.unzipped, ignore_errors=True)
+        self.instance.free()
+        self.unpacked.close()
 
 
 def run_fmpy(h, driller, duration, ssp=SSP, parameters=None, recorded=RECORDED):

@@ -1,14 +1,14 @@
 """The figures the scripts write for docs/: matplotlib without a display, PNGs at 90 dpi in
 docs/figures/."""
 
-from pathlib import Path
-
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-FIGURES = Path(__file__).resolve().parents[1] / "docs" / "figures"
+from . import ROOT  # noqa: E402
+
+FIGURES = ROOT / "docs" / "figures"
 
 
 def save(fig, name):

@@ -1,0 +1,17 @@
+"""The Python side of DynamicTorqueDrag: one fmpy driver of the built FMUs (`dtd.fmu`), the
+scripts that regenerate docs/ (`python -m dtd.paper`, `dtd.pumps`, `dtd.rotation`,
+`dtd.rig_masters`, `dtd.vibrating_wob`, `dtd.run_default`) and the studies on Dask
+(`dtd.studies`, the `dtd-studies` command). This module owns where the checkout's files are."""
+
+from pathlib import Path
+
+#: The repository checkout this package is installed from (editable, by scripts/setup.sh).
+ROOT = Path(__file__).resolve().parents[2]
+#: Where `cargo run --release -p fmu_build` writes the FMUs and the SSP files.
+FMU_DIR = ROOT / "target" / "fmu"
+#: The string model's FMU.
+STRING_FMU = FMU_DIR / "DynamicTorqueDrag.fmu"
+#: The drawworks model's FMU.
+DRAWWORKS_FMU = FMU_DIR / "Drawworks.fmu"
+#: The `dtd` command line (`cargo build --release --bins`).
+DTD = ROOT / "target" / "release" / "dtd"

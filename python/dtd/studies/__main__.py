@@ -1,0 +1,5 @@
+"""`python -m dtd.studies` = `dtd-studies`."""
+
+from .cli import main
+
+main()

@@ -1,5 +1,0 @@
-"""`python -m dtd_studies` = `dtd-studies`."""
-
-from .cli import main
-
-main()
