@@ -337,7 +337,7 @@
     <ScalarVariable name="automatic_time_step" valueReference="302" causality="parameter" variability="fixed" initial="exact" description="The model chooses the internal time step in place of max_time_step: 0.9 x the CFL limit, and on bottom no more than the bit contact's stability limit (8x fewer steps than 2e-4 s in the paper's case; stable hook loads within 0.15 %, see docs/speed.md); false = max_time_step">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="survey_file" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="Survey CSV (md, inclination, azimuth in m, deg, deg); empty = the built-in profile; relative names resolve in resources/">
+    <ScalarVariable name="survey_file" valueReference="400" causality="parameter" variability="fixed" initial="exact" description="Survey: CSV (md, inclination, azimuth in m, deg, deg) or WITSML 1.4.1/2.0 trajectory XML (values in their uom); empty = the built-in profile; relative names resolve in resources/">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="string_file" valueReference="401" causality="parameter" variability="fixed" initial="exact" description="String-table CSV (sections bit first, SI units); empty = one section of the pipe_* parameters">

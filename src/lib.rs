@@ -22,6 +22,7 @@ pub mod rig;
 pub mod rotation;
 pub mod scenario;
 pub mod solver;
+pub mod survey;
 pub mod well;
 
 pub use config::{ModelConfig, Numerics, StringConfig};

@@ -17,13 +17,9 @@ use std::path::{Path, PathBuf};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use fmi2::Bounded;
-
 use crate::error::{Error, Result, require_non_negative, require_positive};
-use crate::limits::{
-    MAX_ABS_AZIMUTH_DEG, MAX_CURVATURE_PER_M, MAX_MEASURED_DEPTH_M, MAX_SURVEY_STATIONS,
-    read_input_file,
-};
+use crate::limits::{MAX_SURVEY_STATIONS, read_input_file};
+use crate::survey::{self, Field};
 
 /// Dogleg below which sin(x d)/sin(d) is taken from its Taylor series [rad] (the error of
 /// the series, O(d⁴), is below rounding there).
@@ -47,7 +43,8 @@ pub struct WellConfig {
     /// Total (measured) depth of the hole [m]; it may end inside the build. The bit hangs
     /// at the string's `bit_depth` (by default here).
     pub total_depth: f64,
-    /// Survey CSV (MD, inclination, azimuth); replaces the profile when given.
+    /// Survey file (CSV of MD, inclination, azimuth, or WITSML trajectory XML); replaces
+    /// the profile when given.
     pub survey_file: Option<PathBuf>,
 }
 
@@ -113,7 +110,8 @@ pub struct Well {
     stations: Vec<Station>,
 }
 
-fn tangent(inclination: f64, azimuth: f64) -> Vector3<f64> {
+/// Unit tangent (north, east, down) at `inclination` and `azimuth` [rad].
+pub(crate) fn tangent(inclination: f64, azimuth: f64) -> Vector3<f64> {
     Vector3::new(
         inclination.sin() * azimuth.cos(),
         inclination.sin() * azimuth.sin(),
@@ -131,7 +129,7 @@ fn arc_weight(x: f64, dogleg: f64) -> f64 {
 }
 
 /// Angle between two unit tangents [rad], as atan2(|t₁ × t₂|, t₁ · t₂).
-fn dogleg(t1: &Vector3<f64>, t2: &Vector3<f64>) -> f64 {
+pub(crate) fn dogleg(t1: &Vector3<f64>, t2: &Vector3<f64>) -> f64 {
     t1.cross(t2).norm().atan2(t1.dot(t2))
 }
 
@@ -167,7 +165,7 @@ impl Well {
     /// The survey file of `config` (relative to `base`) if it names one, else its profile.
     pub fn from_config(config: &WellConfig, base: &Path) -> Result<Self> {
         match &config.survey_file {
-            Some(file) => Well::from_survey_csv(&base.join(file)),
+            Some(file) => Well::from_survey_file(&base.join(file)),
             None => Well::from_profile(config),
         }
     }
@@ -214,17 +212,34 @@ impl Well {
         Well::from_stations(stations)
     }
 
+    /// Reads a survey file: WITSML `trajectory` XML when its first non-blank character is
+    /// `<` ([`survey::read_witsml`]), else a CSV table ([`Well::from_survey_csv`]).
+    pub fn from_survey_file(path: &Path) -> Result<Self> {
+        let bytes = read_input_file(path, "survey")?;
+        if survey::is_xml(&bytes) {
+            let trajectory = survey::read_witsml(path, &bytes)?;
+            Well::from_stations(trajectory.stations)
+                .map_err(|e| Error::file(path, None, e.to_string()))
+        } else {
+            Well::survey_csv(path, &bytes)
+        }
+    }
+
     /// Reads a survey CSV: a header, then MD [m], inclination [deg], azimuth [deg].
     ///
     /// Every row is checked against the bounds of [`crate::limits`] as it is read (MD,
     /// angles, the curvature of the interval it closes, the number of stations), so a
     /// refusal names the line and the column.
     pub fn from_survey_csv(path: &Path) -> Result<Self> {
-        let bytes = read_input_file(path, "survey")?;
+        Well::survey_csv(path, &read_input_file(path, "survey")?)
+    }
+
+    /// The survey CSV `bytes` read from `path` (see [`Well::from_survey_csv`]).
+    fn survey_csv(path: &Path, bytes: &[u8]) -> Result<Self> {
         let mut reader = csv::ReaderBuilder::new()
             .trim(csv::Trim::All)
             .comment(Some(b'#'))
-            .from_reader(bytes.as_slice());
+            .from_reader(bytes);
         let headers = reader
             .headers()
             .map_err(|e| Error::file(path, Some(1), format!("cannot read header: {e}")))?
@@ -273,66 +288,50 @@ impl Well {
                     .filter(|v| v.is_finite())
                     .ok_or_else(|| refuse(i, format!("`{text}` is not a number")))
             };
-            let (md, inc, az) = (field(0)?, field(1)?, field(2)?);
-            if !(0.0..=MAX_MEASURED_DEPTH_M).contains(&md) {
-                return Err(refuse(
-                    0,
-                    format!("{} m is outside 0..={MAX_MEASURED_DEPTH_M} m", md.show()),
-                ));
-            }
-            if !(0.0..=180.0).contains(&inc) {
-                return Err(refuse(1, format!("{} is outside 0..=180 deg", inc.show())));
-            }
-            if az.abs() > MAX_ABS_AZIMUTH_DEG {
-                return Err(refuse(
-                    2,
-                    format!(
-                        "{} is outside -{MAX_ABS_AZIMUTH_DEG}..={MAX_ABS_AZIMUTH_DEG} deg",
-                        az.show()
-                    ),
-                ));
-            }
             let station = Station {
-                md,
-                inclination: inc.to_radians(),
-                azimuth: az.to_radians(),
+                md: field(0)?,
+                inclination: field(1)?.to_radians(),
+                azimuth: field(2)?.to_radians(),
             };
-            match stations.last() {
-                Some(prev) if md <= prev.md => {
-                    return Err(refuse(
-                        0,
-                        format!("{md} m does not increase (previous {} m)", prev.md),
-                    ));
-                }
-                Some(prev) => {
-                    let curvature = dogleg(
-                        &tangent(prev.inclination, prev.azimuth),
-                        &tangent(station.inclination, station.azimuth),
-                    ) / (md - prev.md);
-                    if curvature > MAX_CURVATURE_PER_M {
-                        return Err(refuse(
-                            0,
-                            format!(
-                                "the interval from {} m bends {:.3} deg/m, more than the {:.3} deg/m (bend radius {} m) any drill pipe can follow",
-                                prev.md,
-                                curvature.to_degrees(),
-                                MAX_CURVATURE_PER_M.to_degrees(),
-                                1.0 / MAX_CURVATURE_PER_M
-                            ),
-                        ));
-                    }
-                }
-                None if md != 0.0 => {
-                    return Err(refuse(
-                        0,
-                        format!("the first station must be at MD 0, found {md}"),
-                    ));
-                }
-                None => {}
-            }
+            survey::check_station(stations.last(), &station).map_err(|(f, message)| {
+                let column = match f {
+                    Field::Md => 0,
+                    Field::Inclination => 1,
+                    Field::Azimuth => 2,
+                };
+                refuse(column, message)
+            })?;
             stations.push(station);
         }
         Well::from_stations(stations).map_err(|e| Error::file(path, None, e.to_string()))
+    }
+
+    /// The survey stations, from MD 0.
+    pub fn stations(&self) -> &[Station] {
+        &self.stations
+    }
+
+    /// Position of every station by the minimum-curvature method [m]: north, east and TVD
+    /// from the first station (each interval an arc: the mean of its end tangents times
+    /// ΔMD and the ratio factor tan(d/2) / (d/2), 1 + d²/12 for small doglegs d).
+    pub fn station_positions(&self) -> Vec<Vector3<f64>> {
+        let mut position = Vector3::zeros();
+        let mut out = vec![position];
+        for w in self.stations.windows(2) {
+            let (t1, t2) = (
+                tangent(w[0].inclination, w[0].azimuth),
+                tangent(w[1].inclination, w[1].azimuth),
+            );
+            let d = dogleg(&t1, &t2);
+            let ratio = if d < SMALL_DOGLEG_RAD {
+                1.0 + d * d / 12.0
+            } else {
+                (0.5 * d).tan() / (0.5 * d)
+            };
+            position += (t1 + t2) * (0.5 * (w[1].md - w[0].md) * ratio);
+            out.push(position);
+        }
+        out
     }
 
     /// Measured depth of the last station [m].

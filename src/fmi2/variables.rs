@@ -989,7 +989,7 @@ pub static STRINGS: &[Variable<String>] = &[
         vr: 400,
         causality: Causality::Parameter,
         unit: "",
-        description: "Survey CSV (md, inclination, azimuth in m, deg, deg); empty = the built-in profile; relative names resolve in resources/",
+        description: "Survey: CSV (md, inclination, azimuth in m, deg, deg) or WITSML 1.4.1/2.0 trajectory XML (values in their uom); empty = the built-in profile; relative names resolve in resources/",
         range: None,
         get: |v| optional_path(&v.config.well.survey_file),
         set: Some(|v, x| {

@@ -10,9 +10,11 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand};
 use dynamic_torque_drag::fluid::StandpipeWatch;
+use dynamic_torque_drag::limits::read_input_file;
 use dynamic_torque_drag::models::{StaticMode, static_hook_load, static_surface_torque};
 use dynamic_torque_drag::rig::RigFile;
 use dynamic_torque_drag::scenario::ScenarioFile;
+use dynamic_torque_drag::survey;
 
 #[derive(Parser)]
 #[command(
@@ -51,6 +53,12 @@ enum Command {
         /// Scenario TOML file.
         scenario: PathBuf,
     },
+    /// Check a WITSML trajectory: read it as the model does and compare our minimum-curvature
+    /// positions with the file's own tvd, dispNs and dispEw at every station.
+    Survey {
+        /// WITSML 1.4.1 or 2.0 trajectory XML.
+        file: PathBuf,
+    },
     /// Benchmark: the paper's trip-out case (Δt = 2e-4 s, Δs = 9 m) axial and turning, and
     /// a 10 km string, with every kernel, against this machine's limit estimate.
     Bench {
@@ -65,6 +73,7 @@ fn main() -> ExitCode {
         Command::Run { scenario, out } => run(&scenario, &out),
         Command::Rig { scenario, out } => rig(&scenario, &out),
         Command::Static { scenario } => print_static(&scenario),
+        Command::Survey { file } => check_survey(&file),
         Command::Bench { duration } => bench::run(duration),
     };
     match result {
@@ -146,6 +155,35 @@ fn run(path: &Path, out: &Path) -> CliResult {
         last.hook_load / 1e3,
         out.display()
     );
+    Ok(())
+}
+
+fn check_survey(path: &Path) -> CliResult {
+    let bytes = read_input_file(path, "survey")?;
+    let trajectory = survey::read_witsml(path, &bytes)?;
+    let check = trajectory.position_check()?;
+    let last = trajectory.stations.last().expect("at least 2 stations");
+    let max_inclination = trajectory
+        .stations
+        .iter()
+        .map(|s| s.inclination)
+        .fold(0.0, f64::max);
+    println!(
+        "{}: `{}`, {} stations to {} m MD, inclination up to {:.1} deg",
+        path.display(),
+        trajectory.name,
+        trajectory.stations.len(),
+        last.md,
+        max_inclination.to_degrees()
+    );
+    if check.stations == 0 {
+        println!("no station gives tvd, dispNs and dispEw: nothing to compare");
+    } else {
+        println!(
+            "minimum curvature against the file's positions at {} stations: largest miss north {:.2e} m, east {:.2e} m, TVD {:.2e} m (worst at {} m MD)",
+            check.stations, check.largest.x, check.largest.y, check.largest.z, check.worst_md
+        );
+    }
     Ok(())
 }
 
