@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Drawworks" guid="{7a3b1368-bc77-484f-aac4-a72be2be2674}"
+<fmiModelDescription fmiVersion="2.0" modelName="Drawworks" guid="{34a245c0-d3b9-8405-baf0-924ec810de50}"
   description="Drawworks of a land rig: hook load and the driller's lever in, hook position and velocity out"
   generationTool="drawworks 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -185,19 +185,19 @@
       <Unknown index="44" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
       <Unknown index="6"/>
       <Unknown index="7"/>
       <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
       <Unknown index="12"/>
       <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="44"/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{94442326-55de-40f4-9157-c5f6f5f18cee}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{7f4773dd-af6f-848b-a166-ac6ca8475380}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">

@@ -31,7 +31,7 @@ use std::time::{Duration, Instant};
 
 use dynamic_torque_drag::drillstring::DrillString;
 use dynamic_torque_drag::fmi2::instance::Instance;
-use dynamic_torque_drag::fmi2::model_description::GUID;
+use dynamic_torque_drag::fmi2::model_description::DESCRIPTION;
 use dynamic_torque_drag::scenario::ScenarioFile;
 use dynamic_torque_drag::well::{Well, WellConfig};
 use dynamic_torque_drag::{Error, ModelConfig, StepInput, StringConfig};
@@ -604,7 +604,7 @@ fn fmu_case(rng: &mut fastrand::Rng, dir: &Path) -> Result<Outcome, Finding> {
     };
     // The scratch folder's name needs no percent-encoding.
     let uri = CString::new(format!("file://{}", dir.display())).unwrap();
-    let guid = CString::new(GUID).unwrap();
+    let guid = CString::new(DESCRIPTION.guid()).unwrap();
     let values: Vec<CString> = names
         .iter()
         .map(|n| CString::new(n.clone()).unwrap())

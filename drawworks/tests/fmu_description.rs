@@ -4,7 +4,8 @@
 use std::path::Path;
 
 use drawworks::fmi2::model_description::{DESCRIPTION, model_description_xml};
-use drawworks::fmi2::variables::{Causality, INTEGERS, REALS, Values};
+use drawworks::fmi2::variables::{BOOLEANS, Causality, INTEGERS, REALS, Values};
+use drawworks::{Drawworks, DrawworksConfig};
 use test_support::check_or_bless;
 
 #[test]
@@ -14,6 +15,51 @@ fn checked_in_model_description_matches_the_variable_table() {
         &model_description_xml(),
         "drawworks/modelDescription.xml drifted from drawworks/src/fmi2/variables.rs: run `DTD_BLESS=1 cargo test -p drawworks --test fmu_description` and review the diff",
     );
+}
+
+/// The outputs after initialization at `hook_load` [N] with `config`.
+fn initialized(config: DrawworksConfig, hook_load: f64) -> Values {
+    let mut dw = Drawworks::new(config.clone()).unwrap();
+    dw.initialize(hook_load).unwrap();
+    Values {
+        config,
+        hook_load,
+        outputs: *dw.outputs(),
+        ..Values::default()
+    }
+}
+
+#[test]
+fn outputs_declared_independent_at_initialization_are() {
+    // Another hook load and other parameters (lines, sheaves, block mass, line).
+    let other = DrawworksConfig {
+        lines: 8,
+        sheave_efficiency: 0.95,
+        travelling_mass: 20e3,
+        line_stiffness: 5e6,
+        ..DrawworksConfig::default()
+    };
+    let (a, b) = (
+        initialized(DrawworksConfig::default(), 0.0),
+        initialized(other, 1.5e6),
+    );
+    let declared = DESCRIPTION.initial_dependencies;
+    assert!(!declared.is_empty());
+    for (name, knowns) in declared {
+        assert!(knowns.is_empty(), "{name}: only 'none' is declared so far");
+        if let Some(v) = REALS.iter().find(|v| v.name == *name) {
+            assert_eq!((v.get)(&a), (v.get)(&b), "{name}");
+        } else {
+            let v = BOOLEANS.iter().find(|v| v.name == *name).expect(name);
+            assert_eq!((v.get)(&a), (v.get)(&b), "{name}");
+        }
+    }
+    // And a dependent one does depend: the test can fail.
+    let tension = REALS
+        .iter()
+        .find(|v| v.name == "fast_line_tension")
+        .unwrap();
+    assert_ne!((tension.get)(&a), (tension.get)(&b));
 }
 
 #[test]

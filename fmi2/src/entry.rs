@@ -224,8 +224,8 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 "fmuType {fmuType}: this FMU supports Co-Simulation (1) only"
             ));
         }
-        let expected = M::description().guid;
-        if guid.as_deref() != Some(expected) {
+        let expected = M::description().guid();
+        if guid.as_deref() != Some(expected.as_str()) {
             return refuse(format!(
                 "GUID {guid:?} does not match this FMU's {expected}: the modelDescription.xml belongs to another build"
             ));
@@ -710,7 +710,6 @@ mod tests {
 
     static PROBE: Description<()> = Description {
         model_identifier: "Probe",
-        guid: "{probe}",
         ..crate::model_description::tests::EMPTY
     };
 
@@ -830,7 +829,7 @@ mod tests {
             stepFinished: None,
             componentEnvironment: std::ptr::null_mut(),
         };
-        let guid = CString::new(PROBE.guid).unwrap();
+        let guid = CString::new(PROBE.guid()).unwrap();
         let instantiate = || unsafe {
             fmi2Instantiate::<Probe>(
                 c"child".as_ptr(),

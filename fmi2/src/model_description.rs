@@ -3,6 +3,8 @@
 
 use std::fmt::Write;
 
+use sha2::{Digest, Sha256};
+
 use crate::range::Bounded;
 use crate::variables::{Causality, Variable};
 
@@ -43,8 +45,6 @@ pub struct Enumeration {
 pub struct Description<V: 'static> {
     /// Model name and identifier (the shared library is `<model_identifier>.so`).
     pub model_identifier: &'static str,
-    /// GUID; checked at instantiation. Change it whenever the variables change.
-    pub guid: &'static str,
     /// One-line description.
     pub description: &'static str,
     /// `generationTool`.
@@ -66,6 +66,10 @@ pub struct Description<V: 'static> {
     /// Outputs with direct feedthrough, and the inputs each depends on; an output not
     /// listed depends on no input (its value is a state).
     pub output_dependencies: &'static [(&'static str, &'static [&'static str])],
+    /// Outputs whose value at the end of initialization depends on these knowns only
+    /// (inputs and parameters; empty: on none); an output not listed declares no
+    /// dependencies, which FMI 2.0 reads as "on every known".
+    pub initial_dependencies: &'static [(&'static str, &'static [&'static str])],
     /// Real variables.
     pub reals: &'static [Variable<f64, V>],
     /// Integer variables (Enumerations when their unit names an enumeration).
@@ -187,8 +191,32 @@ impl<V: Default> Description<V> {
         self.enumerations.iter().find(|e| e.name == name)
     }
 
+    /// The GUID: derived from everything else the model description says (a SHA-256
+    /// of its XML with the GUID left empty, as an RFC 9562 version-8 UUID), so that a
+    /// changed variable, range or description cannot keep an old GUID.
+    pub fn guid(&self) -> String {
+        let digest = Sha256::digest(self.xml_with_guid("").as_bytes());
+        let mut b: [u8; 16] = digest[..16].try_into().expect("a SHA-256 has 32 bytes");
+        b[6] = (b[6] & 0x0f) | 0x80;
+        b[8] = (b[8] & 0x3f) | 0x80;
+        let hex = |bytes: &[u8]| bytes.iter().map(|x| format!("{x:02x}")).collect::<String>();
+        format!(
+            "{{{}-{}-{}-{}-{}}}",
+            hex(&b[0..4]),
+            hex(&b[4..6]),
+            hex(&b[6..8]),
+            hex(&b[8..10]),
+            hex(&b[10..16])
+        )
+    }
+
     /// The complete `modelDescription.xml`.
     pub fn model_description_xml(&self) -> String {
+        self.xml_with_guid(&self.guid())
+    }
+
+    /// `modelDescription.xml` with `guid` as its GUID.
+    fn xml_with_guid(&self, guid: &str) -> String {
         let defaults = V::default();
         let mut xml = String::new();
         xml += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -206,7 +234,7 @@ impl<V: Default> Description<V> {
                 "    providesDirectionalDerivative=\"false\"/>\n",
             ),
             id = self.model_identifier,
-            guid = self.guid,
+            guid = guid,
             description = escape(self.description),
             tool = escape(self.generation_tool),
             version = self.version,
@@ -335,7 +363,7 @@ impl<V: Default> Description<V> {
                 .iter()
                 .find(|(n, _)| *n == name)
                 .map(|(_, i)| i.to_string())
-                .unwrap_or_else(|| panic!("output_dependencies names `{name}`, not a variable"))
+                .unwrap_or_else(|| panic!("a dependency names `{name}`, not a variable"))
         };
         xml += "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
         for (i, name) in &outputs {
@@ -353,8 +381,19 @@ impl<V: Default> Description<V> {
             .expect("String");
         }
         xml += "    </Outputs>\n    <InitialUnknowns>\n";
-        for (i, _) in &outputs {
-            writeln!(xml, "      <Unknown index=\"{i}\"/>").expect("String");
+        for (i, name) in &outputs {
+            match self.initial_dependencies.iter().find(|(o, _)| o == name) {
+                Some((_, knowns)) => {
+                    let indices: Vec<String> = knowns.iter().map(|n| index_of(n)).collect();
+                    writeln!(
+                        xml,
+                        "      <Unknown index=\"{i}\" dependencies=\"{}\"/>",
+                        indices.join(" ")
+                    )
+                    .expect("String");
+                }
+                None => writeln!(xml, "      <Unknown index=\"{i}\"/>").expect("String"),
+            }
         }
         xml += "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";
         xml
@@ -534,7 +573,6 @@ pub(crate) mod tests {
     /// A description without variables, for the crate's tests.
     pub(crate) const EMPTY: Description<()> = Description {
         model_identifier: "M",
-        guid: "{0}",
         description: "",
         generation_tool: "",
         version: "0",
@@ -545,6 +583,7 @@ pub(crate) mod tests {
         enumerations: &[],
         default_experiment: (0.0, 1.0, 0.1),
         output_dependencies: &[],
+        initial_dependencies: &[],
         reals: &[],
         integers: &[],
         booleans: &[],
@@ -566,6 +605,43 @@ pub(crate) mod tests {
 
     fn description(reals: &'static [Variable<f64, ()>]) -> Description<()> {
         Description { reals, ..EMPTY }
+    }
+
+    /// A parameter `mu` with the range [0, `max`].
+    fn with_range(max: f64) -> Description<()> {
+        let mu = Variable {
+            name: "mu",
+            vr: 1,
+            causality: Causality::Parameter,
+            unit: "1",
+            description: "friction factor",
+            range: Some(crate::Range::new(0.0, max)),
+            get: |_| 0.2,
+            set: Some(|_, _| Ok(())),
+        };
+        description(Box::leak(Box::new([mu])))
+    }
+
+    #[test]
+    fn the_guid_follows_the_variables() {
+        let guid = with_range(2.0).guid();
+        assert_eq!(
+            guid,
+            with_range(2.0).guid(),
+            "the same description, the same GUID"
+        );
+        assert_ne!(guid, with_range(1.0).guid(), "a changed range, a new GUID");
+        assert_ne!(guid, EMPTY.guid());
+        let xml = with_range(2.0).model_description_xml();
+        assert!(xml.contains(&format!("guid=\"{guid}\"")), "{xml}");
+        // {8-4-4-4-12} hexadecimal digits, RFC 9562 version 8, variant 10.
+        let groups: Vec<&str> = guid.trim_matches(['{', '}']).split('-').collect();
+        let lengths: Vec<usize> = groups.iter().map(|g| g.len()).collect();
+        assert_eq!(lengths, [8, 4, 4, 4, 12], "{guid}");
+        assert!(
+            groups[2].starts_with('8') && "89ab".contains(&groups[3][..1]),
+            "{guid}"
+        );
     }
 
     #[test]

@@ -11,14 +11,10 @@ use super::variables::{
 
 /// Model name and identifier (the shared library is `<MODEL_IDENTIFIER>.so`).
 pub const MODEL_IDENTIFIER: &str = "DynamicTorqueDrag";
-/// GUID of this model description; checked at instantiation. Change it whenever the
-/// variables change.
-pub const GUID: &str = "{94442326-55de-40f4-9157-c5f6f5f18cee}";
 
 /// Everything `modelDescription.xml` says.
 pub static DESCRIPTION: Description<Values> = Description {
     model_identifier: MODEL_IDENTIFIER,
-    guid: GUID,
     description: "Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out",
     generation_tool: concat!("dynamic_torque_drag ", env!("CARGO_PKG_VERSION")),
     version: env!("CARGO_PKG_VERSION"),
@@ -117,6 +113,9 @@ pub static DESCRIPTION: Description<Values> = Description {
         ("hook_load", &["hook_displacement", "hook_velocity"]),
         ("string_stretch", &["hook_displacement", "hook_velocity"]),
     ],
+    // The initial equilibrium depends on the wob input and on the parameters: every
+    // output declares "all knowns".
+    initial_dependencies: &[],
     reals: REALS,
     integers: INTEGERS,
     booleans: BOOLEANS,

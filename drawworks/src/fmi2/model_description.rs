@@ -8,14 +8,10 @@ use super::variables::{BOOLEANS, CONTROL_MODE_ITEMS, INTEGERS, REALS, STRINGS, V
 
 /// Model name and identifier (the shared library is `<MODEL_IDENTIFIER>.so`).
 pub const MODEL_IDENTIFIER: &str = "Drawworks";
-/// GUID of this model description; checked at instantiation. Change it whenever the
-/// variables change.
-pub const GUID: &str = "{7a3b1368-bc77-484f-aac4-a72be2be2674}";
 
 /// Everything `modelDescription.xml` says.
 pub static DESCRIPTION: Description<Values> = Description {
     model_identifier: MODEL_IDENTIFIER,
-    guid: GUID,
     description: "Drawworks of a land rig: hook load and the driller's lever in, hook position and velocity out",
     generation_tool: concat!("drawworks ", env!("CARGO_PKG_VERSION")),
     version: env!("CARGO_PKG_VERSION"),
@@ -53,6 +49,21 @@ pub static DESCRIPTION: Description<Values> = Description {
     default_experiment: (0.0, 60.0, 0.01),
     // The block mass and the drum inertia are states: no output depends on an input.
     output_dependencies: &[],
+    // At the end of initialization the drawworks rests, the brake holding: these outputs
+    // are 0 (false) whatever the hook load and the parameters, so they depend on no known
+    // (the rest depend on hook_load and the parameters). Declaring none would read as
+    // "on every known", hook_load included, and close an initialization loop through the
+    // string's hook_load (OMSimulator reported one on Rig.ssp).
+    initial_dependencies: &[
+        ("surface_wob", &[]),
+        ("commanded_hook_speed", &[]),
+        ("hook_displacement", &[]),
+        ("hook_velocity", &[]),
+        ("drum_speed", &[]),
+        ("motor_torque", &[]),
+        ("motor_power", &[]),
+        ("tagged", &[]),
+    ],
     reals: REALS,
     integers: INTEGERS,
     booleans: BOOLEANS,
