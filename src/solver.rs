@@ -1189,14 +1189,27 @@ struct Turn {
 /// slip vector (SPEC §6). Without slip (`slip` = 0) it is the first stage's `direction`
 /// μ_d N (+1 down, −1 up), so that the comparison models keep their remembered trip
 /// direction when nothing turns.
+///
+/// The slip's length is √(v² + slip²) where the squares are normal numbers; below
+/// [`SQUARES_UNDERFLOW`] it is `hypot`'s, which does not underflow: a string held at rest
+/// by a speed loop has subnormal speeds at its top (the explicit scheme's precursor of an
+/// approaching torsional front, some 1e-317 rad/s), whose squares are 0, and v/0 made the
+/// friction infinite and, times a zero μ_d N, NaN (issue 25).
 fn surface_slide(direction: f64, sliding: f64, v: f64, slip: f64) -> (f64, f64) {
     if slip == 0.0 {
         (direction * sliding, 0.0)
     } else {
-        let norm = (v * v + slip * slip).sqrt();
+        let norm = if v.abs().max(slip.abs()) >= SQUARES_UNDERFLOW {
+            (v * v + slip * slip).sqrt()
+        } else {
+            v.hypot(slip)
+        };
         (-(v / norm) * sliding, -(slip / norm) * sliding)
     }
 }
+
+/// Smallest magnitude whose square is a normal f64 (√f64::MIN_POSITIVE = 1.49e-154).
+const SQUARES_UNDERFLOW: f64 = 1.5e-154;
 
 /// [`Mesh::half_contact`] of the segment above node `i` (0 at the hook) [N].
 fn share_above(m: &Mesh, forces: &[f64], i: usize, v: f64) -> f64 {

@@ -10,9 +10,10 @@ use std::path::Path;
 use common::{
     Mean, Period, build, buoyed_weight, frictionless, run_turning, smooth_motion, vertical,
 };
+use dynamic_torque_drag::drillstring::Section;
 use dynamic_torque_drag::models::{StaticMode, static_hook_load, static_surface_torque};
 use dynamic_torque_drag::rotation::TopDriveModel;
-use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig};
+use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig, Simulation, StepInput};
 
 /// Half-cosine ramp from 0 to 1 over `ramp` seconds, then 1.
 fn ramp(t: f64, ramp: f64) -> f64 {
@@ -378,4 +379,77 @@ fn a_shear_modulus_no_isotropic_pipe_has_is_refused_in_the_fmu_words() {
         e.contains("shear_modulus = 1e8 Pa: outside the valid range [1e9, 2e11] Pa"),
         "{e}"
     );
+}
+
+/// A string held at rest by the speed loop (set point 0) with the torque on bit `tob`
+/// from t = 0, stepped `duration` at 10 ms.
+fn held_against_torque_on_bit(c: &ModelConfig, tob: f64, duration: f64) -> Simulation {
+    let mut sim = build(c, 0.0);
+    let h = 0.01;
+    for _ in 0..(duration / h).round() as usize {
+        let input = StepInput {
+            top_drive_speed: 0.0,
+            torque_on_bit: tob,
+            ..Default::default()
+        };
+        sim.advance(h, &input).expect("a held string stays finite");
+    }
+    sim
+}
+
+// Compared with: the statics of a shaft, twist = T L / (G J) in each section. The speed
+// loop (set point exactly 0) holds the top while the bit carries a torque: the string
+// winds up and holds. Found (issue 25): non-finite at t ≈ 0.36 s, as the top's speed, a
+// subnormal precursor of the approaching front, had a slip direction of 0/0.
+#[test]
+fn a_string_held_by_its_top_drive_winds_up_to_t_l_over_g_j_in_each_section() {
+    let mut c = frictionless(vertical(1500.0));
+    c.rotation.top_drive_model = TopDriveModel::SpeedControlled;
+    c.rotation.torsional_damping = 0.5;
+    let heavy = Section {
+        name: "heavy-weight pipe".into(),
+        od: 5.0 * 0.0254,
+        id: 3.0 * 0.0254,
+        linear_mass: 74.0,
+        length: Some(300.0),
+        ..Section::paper_drill_pipe()
+    };
+    c.string.sections = vec![heavy, Section::paper_drill_pipe()];
+    let tob = 1.0e4;
+    let sim = held_against_torque_on_bit(&c, tob, 20.0);
+    let (m, s) = (sim.mesh(), sim.state());
+    let node_at = |md: f64| {
+        m.node_md
+            .iter()
+            .position(|x| (x - md).abs() < 1e-6)
+            .unwrap_or_else(|| panic!("no node at {md} m"))
+    };
+    let top = s.top_drive;
+    assert!(top.speed.abs() < 1e-4, "held: quill at {} rad/s", top.speed);
+    for (section, (from, to)) in c
+        .string
+        .sections
+        .iter()
+        .zip([(1200.0, 1500.0), (0.0, 1200.0)])
+    {
+        let twist = s.angle[node_at(from)] - s.angle[node_at(to)];
+        let expected = tob * (to - from) / (section.shear_modulus() * section.polar_moment());
+        assert!(
+            (twist - expected).abs() < 1e-3 * expected,
+            "{}: twist {twist} rad vs T L / (G J) {expected} rad",
+            section.name
+        );
+    }
+    // The paper's case of the finding, every other parameter at its default: finite, and
+    // the quill comes to rest where the drive can hold the string (within its 60 kN·m).
+    let mut paper = ModelConfig::default();
+    paper.rotation.top_drive_model = TopDriveModel::SpeedControlled;
+    for tob in [1e3, 3e4] {
+        let sim = held_against_torque_on_bit(&paper, tob, 3.0);
+        assert!(
+            sim.state().top_drive.speed.abs() < 1.0,
+            "{tob} N·m: quill at {} rad/s",
+            sim.state().top_drive.speed
+        );
+    }
 }
