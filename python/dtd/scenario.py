@@ -8,6 +8,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from . import witsml
+
 #: Scenario field -> FMU parameter, where the two differ, per `[model.*]` table.
 RENAMED = {
     "friction": {"model": "friction_model", "initial": "initial_friction"},
@@ -60,6 +62,8 @@ class Scenario:
 
 
 def _last_survey_md(path):
+    if path.read_text().lstrip().startswith("<"):
+        return witsml.trajectory_depth(path)
     rows = [line.split(",") for line in path.read_text().splitlines() if line.strip() and not line.startswith("#")]
     for row in reversed(rows):
         try:

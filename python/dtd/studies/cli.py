@@ -6,11 +6,12 @@ import sys
 from pathlib import Path
 
 from .. import scenario
-from . import broomstick, calibrate, envelope, measured
+from . import broomstick, calibrate, envelope, measured, strokes
 from .cluster import Cluster
 from .. import STRING_FMU
 from ..fmu import Description, FmuError
 from .loads import StudyError
+from ..witsml import WitsmlError
 
 
 def depth_grid(text):
@@ -34,6 +35,17 @@ def positive(text):
     if not value > 0:
         raise argparse.ArgumentTypeError(f"{text!r}: must be > 0")
     return value
+
+
+def depth_range(text):
+    """`A:B` [m MD] -> (A, B)."""
+    try:
+        a, b = (float(x) for x in text.split(":"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected A:B in m MD, e.g. 2300:2600") from None
+    if not 0 <= a <= b:
+        raise argparse.ArgumentTypeError(f"{text!r}: needs 0 <= A <= B")
+    return a, b
 
 
 def factor_list(text):
@@ -64,6 +76,11 @@ def parser():
 
     c = sub.add_parser("calibrate", parents=[common], help="friction factors fitted to measured hook loads")
     c.add_argument("--measured", type=Path, required=True, help="measured hook loads CSV (bit_depth, operation, hook_load)")
+    c.add_argument("--per-direction", action="store_true", help="separate friction factors for pick-up and slack-off")
+    c.add_argument("--weight-factor", action="store_true", help="also fit a factor on the pipe's weight per metre")
+    c.add_argument("--tare-correction", action="store_true", help="also fit a constant added to every hook load [N]")
+    c.add_argument("--train", type=depth_range, help="fit on the points with bit depths A:B [m MD] (default: all)")
+    c.add_argument("--predict", type=depth_range, help="predict the points in A:B [m MD] (default: those outside --train)")
 
     t = sub.add_parser("trip-envelope", parents=[common], help="largest trip speed per depth, in and out")
     t.add_argument("--depths", type=depth_grid, help="bit depths A:B:STEP [m MD] (default: the scenario's bit depth)")
@@ -73,11 +90,22 @@ def parser():
     t.add_argument("--tolerance", type=positive, default=0.01, help="speed resolution [m/s] (default 0.01)")
     t.add_argument("--cruise", type=positive, default=5.0, help="time at full speed [s] (default 5)")
     t.add_argument("--settle", type=positive, default=3.0, help="time at rest after the trip [s] (default 3)")
+    s = sub.add_parser("strokes", help="pick-up, slack-off and rotating strokes from WITSML time logs")
+    s.add_argument("logs", type=Path, nargs="+", help="WITSML 1.4.1 time logs (one well, one period)")
+    s.add_argument("--out", type=Path, required=True, help="output folder: measured.csv and strokes.png")
     return p
 
 
 def main(argv=None):
     args = parser().parse_args(argv)
+    if args.study == "strokes":
+        try:
+            found, slips, curves = strokes.run(args.logs, args.out)
+        except WitsmlError as e:
+            sys.exit(f"dtd-studies: {e}")
+        print(strokes.summary(found, slips, curves))
+        print(f"wrote {args.out / 'measured.csv'} and {args.out / 'strokes.png'}")
+        return
     try:
         description = Description(args.fmu)
         case = scenario.load(args.scenario, description.has)
@@ -102,10 +130,12 @@ def main(argv=None):
                 broomstick.run(cluster, description, case, depths, args.mu, args.out, points)
                 print(f"wrote {args.out / 'broomstick.csv'} and {args.out / 'broomstick.png'}")
             elif args.study == "calibrate":
-                calibrate.run(cluster, description, case, points, args.out)
+                params = calibrate.parameters(description, case, args.per_direction, args.weight_factor,
+                                              args.tare_correction)
+                calibrate.run(cluster, description, case, points, args.out, params, args.train, args.predict)
                 print(f"wrote {args.out / 'calibration.json'}, residuals.csv and calibration.png")
             else:
                 envelope.run(cluster, description, case, depths, search, args.out)
                 print(f"wrote {args.out / 'trip_envelope.csv'} and {args.out / 'trip_envelope.png'}")
-    except (scenario.ScenarioError, measured.MeasuredFileError, StudyError, FmuError) as e:
+    except (scenario.ScenarioError, measured.MeasuredFileError, StudyError, FmuError, WitsmlError) as e:
         sys.exit(f"dtd-studies: {e}")

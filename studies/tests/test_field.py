@@ -1,0 +1,153 @@
+"""Field data (issue 22): WITSML time logs read in SI units, bad logs refused naming the
+file, curve and row; strokes taken from the shared Volve F-4 day; and the whole chain
+(survey, strokes, calibration on the upper half, prediction of the lower) on it."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dtd import ROOT
+from dtd import scenario as scenario_file
+from dtd.studies import calibrate, measured, strokes
+from dtd.witsml import Log, WitsmlError, trajectory_depth
+
+
+def volve():
+    """The shared Volve data: shared/data/volve beside the repository or its worktree
+    folder, or $DTD_FIELD_DATA."""
+    if os.environ.get("DTD_FIELD_DATA"):
+        return Path(os.environ["DTD_FIELD_DATA"])
+    for parent in ROOT.parents:
+        if (parent / "shared" / "data" / "volve").is_dir():
+            return parent / "shared" / "data" / "volve"
+    pytest.fail("the Volve field data: shared/data/volve beside the repository, or set DTD_FIELD_DATA")
+
+
+def logs():
+    return sorted((volve() / "F-4").glob("*Time_2016-10-04.xml")) + [volve() / "F-4" / "GenTime2_2016-10-04.xml"]
+
+
+LOG = """<?xml version="1.0"?>
+<logs xmlns="http://www.witsml.org/schemas/1series" version="1.4.1.1"><log uid="l">
+<name>test</name><indexType>date time</indexType><indexCurve>Time</indexCurve><nullValue>-999.25</nullValue>
+<logData><mnemonicList>Time,HKLD,BLOCKCOMP</mnemonicList><unitList>unitless,{hkld_unit},ft</unitList>
+<data>2016-10-04T12:00:00.000Z,{first},10</data>
+<data>{second_time},500,20</data>
+</logData></log></logs>
+"""
+
+
+def write_log(tmp_path, hkld_unit="klbf", first="100", second_time="2016-10-04T12:00:05.000Z"):
+    path = tmp_path / "log.xml"
+    path.write_text(LOG.format(hkld_unit=hkld_unit, first=first, second_time=second_time))
+    return path
+
+
+def test_a_log_reads_its_curves_in_si_units(tmp_path):
+    log = Log(write_log(tmp_path))
+    np.testing.assert_allclose(log.index - log.index[0], [0.0, 5.0])
+    np.testing.assert_allclose(log.curve("HKLD", "force"), [444822.16152605, 2224110.8076302])
+    np.testing.assert_allclose(log.curve("BLOCKCOMP", "length"), [3.048, 6.096])
+    # The shared logs: hook load in N, rotary speed in cycles per second -> rad/s.
+    gwd = Log(volve() / "F-4" / "GwdTime_2016-10-04.xml")
+    assert len(gwd.index) == 3054 and gwd.units["SURF_RPM"] == "c/s"
+    assert 5e5 < np.median(gwd.curve("HKLD", "force")) < 2e6
+
+
+@pytest.mark.parametrize(
+    "change, curve, row, words",
+    [
+        ({"hkld_unit": "furlong"}, "HKLD", None, "unknown unit `furlong`"),
+        ({"hkld_unit": "m"}, "HKLD", None, "unit `m` is a length, expected a force"),
+        ({"first": "-999.25"}, "HKLD", 1, "null value (-999.25)"),
+        ({"first": ""}, "HKLD", 1, "null value (empty)"),
+        ({"first": "12x"}, "HKLD", 1, "'12x' is not a number"),
+    ],
+)
+def test_bad_curves_are_refused_naming_file_curve_and_row(tmp_path, change, curve, row, words):
+    log = Log(write_log(tmp_path, **change))
+    with pytest.raises(WitsmlError) as e:
+        log.curve("HKLD", "force")
+    message = str(e.value)
+    assert str(tmp_path / "log.xml") in message and f"curve `{curve}`" in message and words in message
+    assert (f"data row {row}" in message) == (row is not None)
+
+
+def test_missing_curves_rows_and_time_going_back_are_refused(tmp_path):
+    with pytest.raises(WitsmlError, match=r"curve `BITDEP`: missing curve \(the log has: Time, HKLD, BLOCKCOMP\)"):
+        Log(write_log(tmp_path)).curve("BITDEP", "length")
+    with pytest.raises(WitsmlError, match=r"log.xml, curve `Time`, data row 2: the index does not increase"):
+        Log(write_log(tmp_path, second_time="2016-10-04T11:59:00.000Z"))
+    path = tmp_path / "short.xml"
+    path.write_text(LOG.format(hkld_unit="N", first="1", second_time="x").replace(",500,20", ",500"))
+    with pytest.raises(WitsmlError, match=r"short.xml, data row 2: 2 values, the mnemonicList has 3"):
+        Log(path)
+    path.write_text("<logs><log>")
+    with pytest.raises(WitsmlError, match="cannot read the file as XML"):
+        Log(path)
+
+
+def test_strokes_of_the_f4_day(tmp_path):
+    found, slips, curves = strokes.run(logs(), tmp_path)
+    pick_ups = [s for s in found if s.operation == "pick_up"]
+    # The day pulls 7 in tubing in singles from 2580 m: one pick-up per single once the
+    # depth tracking starts (17:00 UTC); the block goes down empty (no slack-off with the
+    # string on the hook), and the top drive does not turn.
+    assert len(pick_ups) >= 35 and len(found) == len(pick_ups)
+    depths = [s.bit_depth for s in pick_ups]
+    assert 2050 < min(depths) and max(depths) < 2580
+    # Travelling equipment 60-70 t; the net load is the buoyed string's weight and drag.
+    assert 600e3 < np.median(slips[1]) < 700e3
+    assert all(0.05 <= s.trip_speed < 1.0 and s.hook_load_samples >= 1 for s in found)
+    assert all(700e3 < s.hook_load < 1100e3 for s in pick_ups)
+    points = measured.read(tmp_path / "measured.csv", 3510.0)
+    assert len(points) == len(found)
+    assert (tmp_path / "strokes.png").stat().st_size > 20_000
+
+
+def test_strokes_command_writes_the_measured_file(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "dtd.studies", "strokes", *map(str, logs()), "--out", str(tmp_path)],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert "pick_up: " in out.stdout and "tare (in slips" in out.stdout
+    bad = subprocess.run([sys.executable, "-m", "dtd.studies", "strokes", str(logs()[0]), "--out", str(tmp_path)],
+                         capture_output=True, text=True)
+    assert bad.returncode != 0 and "curve `BLOCKCOMP`: missing curve in every log" in bad.stderr, bad.stderr
+
+
+def test_the_f4_survey_depth_is_read_from_witsml():
+    assert trajectory_depth(volve() / "F-4" / "trajectory.xml") == 3510.0
+
+
+def test_the_chain_fits_the_upper_half_and_predicts_the_lower(tmp_path, cluster, model):
+    # The F-4 day end to end: strokes, one friction factor on the upper half of the
+    # pick-ups, its prediction of the lower half; then a factor with a weight factor.
+    found, _, _ = strokes.run(logs(), tmp_path)
+    case = scenario_file.load(ROOT / "scenarios" / "field" / "volve_f4.toml", model.has)
+    points = measured.read(tmp_path / "measured.csv", case.well_depth(0.0))
+    depths = sorted(p.bit_depth for p in points)
+    middle = 0.5 * (depths[len(depths) // 2 - 1] + depths[len(depths) // 2])
+    upper, lower = (0.0, middle), (middle, 3510.0)
+    one = calibrate.run(cluster, model, case, points, tmp_path / "one", train=upper, predict=lower)
+    assert one["converged"]
+    # Every stroke is above the casing shoe (2630 m): the cased-hole factor is determined,
+    # the open-hole one is not.
+    mu, se = one["parameters"]["mu_cased"], one["standard_errors"]["mu_cased"]
+    assert 0.05 < mu < 0.6 and 0 < se < 0.05
+    assert one["standard_errors"]["mu_open"] is None
+    prediction = one["prediction_errors"]["pick_up"]
+    assert prediction["points"] == len(points) - one["points"]
+    # A soft-string line through the upper pick-ups predicts the lower within 5 %.
+    assert prediction["relative_rms_percent"] < 5.0
+    # Pick-ups alone: a factor per direction leaves slack-off undetermined.
+    params = calibrate.parameters(model, case, per_direction=True)
+    both = calibrate.run(cluster, model, case, points, tmp_path / "both", params, train=upper, predict=lower)
+    assert both["standard_errors"]["mu_cased_slack_off"] is None
+    assert both["standard_errors"]["mu_cased_pick_up"] == pytest.approx(se, rel=1e-3)
+    written = json.loads((tmp_path / "both" / "calibration.json").read_text())
+    assert set(written["fmu_parameters_by_direction"]) == {"pick_up", "slack_off"}
