@@ -1,13 +1,17 @@
 """The `dtd-studies` command line: parses the arguments, starts or joins the Dask cluster
-and runs one study. Errors in the input end the command with a message, not a trace."""
+and runs one study. Errors in the input, and a cluster that cannot finish the study, end
+the command with a one-line message, not a trace; finished chunks are kept in the output
+folder (`CHECKPOINT`) until the study has written its results, and the same command run
+again resumes from them."""
 
 import argparse
+import logging
 import sys
 from pathlib import Path
 
 from .. import scenario
 from . import broomstick, calibrate, envelope, measured, strokes
-from .cluster import Cluster
+from .cluster import NO_WORKER_LIMIT_S, NO_WORKER_WARNING_S, Cluster, ClusterError
 from .. import STRING_FMU
 from ..fmu import Description, FmuError
 from .loads import StudyError
@@ -59,6 +63,10 @@ def factor_list(text):
     return values
 
 
+#: The folder, inside --out, of the finished chunks of a study under way.
+CHECKPOINT = ".dtd-studies-chunks"
+
+
 def parser():
     p = argparse.ArgumentParser(prog="dtd-studies", description=__doc__.splitlines()[0])
     common = argparse.ArgumentParser(add_help=False)
@@ -67,6 +75,11 @@ def parser():
     common.add_argument("--fmu", type=Path, default=STRING_FMU, help="the FMU (default: target/fmu/DynamicTorqueDrag.fmu)")
     common.add_argument("--scheduler", help="address of an existing Dask scheduler, tcp://HOST:PORT (default: a local cluster)")
     common.add_argument("--workers", type=int, help="worker processes of the local cluster (default: one per core)")
+    common.add_argument("--worker-wait", type=positive, default=NO_WORKER_WARNING_S, metavar="S",
+                        help=f"seconds without any Dask worker before saying so on stderr (default {NO_WORKER_WARNING_S:g})")
+    common.add_argument("--worker-timeout", type=positive, default=NO_WORKER_LIMIT_S, metavar="S",
+                        help=f"seconds without any Dask worker after which the study stops (default {NO_WORKER_LIMIT_S:g}); "
+                             "finished chunks are kept and the same command resumes from them")
     sub = p.add_subparsers(dest="study", required=True)
 
     b = sub.add_parser("broomstick", parents=[common], help="hook load against bit depth, one line per friction factor")
@@ -106,6 +119,9 @@ def main(argv=None):
         print(strokes.summary(found, slips, curves))
         print(f"wrote {args.out / 'measured.csv'} and {args.out / 'strokes.png'}")
         return
+    # The client's own log of a lost scheduler or worker is a trace; the command says it in a line.
+    for name in ["distributed", *(n for n in logging.root.manager.loggerDict if n.startswith("distributed."))]:
+        logging.getLogger(name).setLevel(logging.CRITICAL)
     try:
         description = Description(args.fmu)
         case = scenario.load(args.scenario, description.has)
@@ -124,7 +140,8 @@ def main(argv=None):
                 cruise=args.cruise,
                 settle=args.settle,
             )
-        with Cluster(args.fmu, args.scheduler, args.workers) as cluster:
+        checkpoint = args.out / CHECKPOINT
+        with Cluster(args.fmu, args.scheduler, args.workers, checkpoint, args.worker_wait, args.worker_timeout) as cluster:
             print(f"dtd-studies {args.study}: {cluster.workers()} Dask workers, FMU {description.identity.guid}", file=sys.stderr)
             if args.study == "broomstick":
                 broomstick.run(cluster, description, case, depths, args.mu, args.out, points)
@@ -137,5 +154,8 @@ def main(argv=None):
             else:
                 envelope.run(cluster, description, case, depths, search, args.out)
                 print(f"wrote {args.out / 'trip_envelope.csv'} and {args.out / 'trip_envelope.png'}")
-    except (scenario.ScenarioError, measured.MeasuredFileError, StudyError, FmuError, WitsmlError) as e:
+            if cluster.resumed:
+                print(f"dtd-studies {args.study}: resumed {cluster.resumed} finished chunks from {checkpoint}", file=sys.stderr)
+        cluster.checkpoint.remove()
+    except (scenario.ScenarioError, measured.MeasuredFileError, StudyError, FmuError, ClusterError, WitsmlError) as e:
         sys.exit(f"dtd-studies: {e}")
