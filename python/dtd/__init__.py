@@ -1,8 +1,9 @@
 """The Python side of DynamicTorqueDrag: one fmpy driver of the built FMUs (`dtd.fmu`), the
 scripts that regenerate docs/ (`python -m dtd.paper`, `dtd.pumps`, `dtd.rotation`,
-`dtd.rig_masters`, `dtd.vibrating_wob`, `dtd.run_default`) and the studies on Dask
+`dtd.rig_masters`, `dtd.vibrating_wob`, `dtd.run_default`, `dtd.field`) and the studies on Dask
 (`dtd.studies`, the `dtd-studies` command). This module owns where the checkout's files are."""
 
+import os
 from pathlib import Path
 
 #: The repository checkout this package is installed from (editable, by scripts/setup.sh).
@@ -15,3 +16,13 @@ STRING_FMU = FMU_DIR / "DynamicTorqueDrag.fmu"
 DRAWWORKS_FMU = FMU_DIR / "Drawworks.fmu"
 #: The `dtd` command line (`cargo build --release --bins`).
 DTD = ROOT / "target" / "release" / "dtd"
+
+
+def field_data():
+    """The shared Volve field data (WITSML, docs/field.md): `$DTD_FIELD_DATA`, else
+    `shared/data/volve` in a folder above the checkout (beside it, or beside its worktree
+    folder); None if there is none."""
+    if os.environ.get("DTD_FIELD_DATA"):
+        return Path(os.environ["DTD_FIELD_DATA"])
+    return next((p / "shared" / "data" / "volve" for p in ROOT.parents if (p / "shared" / "data" / "volve").is_dir()),
+                None)

@@ -3,29 +3,24 @@ file, curve and row; strokes taken from the shared Volve F-4 day; and the whole 
 (survey, strokes, calibration on the upper half, prediction of the lower) on it."""
 
 import json
-import os
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from dtd import ROOT
+from dtd import ROOT, field_data
 from dtd import scenario as scenario_file
 from dtd.studies import calibrate, measured, strokes
 from dtd.witsml import Log, WitsmlError, trajectory_depth
 
 
 def volve():
-    """The shared Volve data: shared/data/volve beside the repository or its worktree
-    folder, or $DTD_FIELD_DATA."""
-    if os.environ.get("DTD_FIELD_DATA"):
-        return Path(os.environ["DTD_FIELD_DATA"])
-    for parent in ROOT.parents:
-        if (parent / "shared" / "data" / "volve").is_dir():
-            return parent / "shared" / "data" / "volve"
-    pytest.fail("the Volve field data: shared/data/volve beside the repository, or set DTD_FIELD_DATA")
+    """The shared Volve data (`dtd.field_data`)."""
+    found = field_data()
+    if found is None:
+        pytest.fail("the Volve field data: shared/data/volve beside the repository, or set DTD_FIELD_DATA")
+    return found
 
 
 def logs():
@@ -107,6 +102,11 @@ def test_strokes_of_the_f4_day(tmp_path):
     assert all(700e3 < s.hook_load < 1100e3 for s in pick_ups)
     points = measured.read(tmp_path / "measured.csv", 3510.0)
     assert len(points) == len(found)
+    # After most pick-ups the string hangs on the hook at rest, lighter than when pulled.
+    rests = strokes.hangs(curves, found)
+    assert len(rests) >= 25
+    assert np.median([h.hook_load for h in rests]) < np.median([s.hook_load for s in pick_ups]) - 30e3
+    assert len((tmp_path / "hangs.csv").read_text().splitlines()) == len(rests) + 1
     assert (tmp_path / "strokes.png").stat().st_size > 20_000
 
 

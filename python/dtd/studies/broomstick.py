@@ -14,16 +14,20 @@ COLUMNS = ["bit_depth", "operation", "mu", "hook_load", "fmu_guid", "fmu_version
 STYLE = {"pick_up": "tab:red", "slack_off": "tab:blue", "rotating": "tab:green"}
 
 
-def varied_factor(description, scenario):
+def varied_factor(description, scenario, depths):
     """The factor the lines vary: `mu_dynamic`, or with a casing shoe the open-hole
-    `mu_open` (the cased-hole factor stays the scenario's, as drillers draw it)."""
-    return loads.friction_factors(description, scenario)[-1]
+    `mu_open` (the cased-hole factor stays the scenario's, as drillers draw it), or
+    `mu_cased` when every depth of the chart is above the shoe."""
+    factors = loads.friction_factors(description, scenario)
+    if len(factors) > 1 and max(depths) <= scenario.parameters["shoe_depth"]:
+        return "mu_cased"
+    return factors[-1]
 
 
 def cases(description, scenario, depths, mus):
     """(row key, FMU parameters) per depth, friction factor and operation; rotating is
     frictionless axially, so it is computed once per depth (mu left empty)."""
-    name = varied_factor(description, scenario)
+    name = varied_factor(description, scenario, depths)
     out = []
     for depth in depths:
         for mu in mus:
@@ -49,7 +53,7 @@ def run(cluster, description, scenario, depths, mus, out, measured=None):
         writer.writeheader()
         for row in rows:
             writer.writerow({**row, "hook_load": repr(row["hook_load"])})
-    plot(rows, mus, varied_factor(description, scenario), measured, scenario.name, out / "broomstick.png")
+    plot(rows, mus, varied_factor(description, scenario, depths), measured, scenario.name, out / "broomstick.png")
     return rows
 
 

@@ -226,13 +226,15 @@ def run(cluster, description, scenario, points, out, params=None, train=None, pr
     jac = residuals.jacobian(fit.x)
     r = residuals(fit.x)
     se, corr, s2 = standard_errors(jac, r)
+    # A parameter the data do not move did not move the fit: report it at its start value.
+    x = np.where(np.linalg.norm(jac, axis=0) > 0, fit.x, x0)
     model = residuals.measured + r
-    predicted = Residuals(cluster, description, scenario, held_out, params).model(fit.x) if held_out else np.array([])
+    predicted = Residuals(cluster, description, scenario, held_out, params).model(x) if held_out else np.array([])
     document = {
         "scenario": str(scenario.path),
         "points": len(fit_points),
         "train": list(train) if train else None,
-        "parameters": {n: float(x) for n, x in zip(names, fit.x)},
+        "parameters": {n: float(v) for n, v in zip(names, x)},
         # null: the measurements do not determine the parameter (JSON has no infinity).
         "standard_errors": {n: float(e) if np.isfinite(e) else None for n, e in zip(names, se)},
         "correlation": [[float(c) if np.isfinite(c) else None for c in row] for row in corr],
@@ -248,16 +250,16 @@ def run(cluster, description, scenario, points, out, params=None, train=None, pr
         # (initial_friction) come per point from its depth and operation (residuals.csv).
         "fmu_parameters": {
             k: v
-            for k, v in params.case(description, scenario, fit_points[0], fit.x).items()
+            for k, v in params.case(description, scenario, fit_points[0], x).items()
             if k not in ("initial_friction", "bit_depth") and not (params.per_direction and k.startswith("mu_"))
         },
     }
     if params.per_direction:
         document["fmu_parameters_by_direction"] = {
-            d: loads.friction_parameters(description, scenario, params.friction(fit.x, d)) for d in DIRECTIONS
+            d: loads.friction_parameters(description, scenario, params.friction(x, d)) for d in DIRECTIONS
         }
     if params.tare:
-        document["fmu_parameters"][TARE] = params.offset(fit.x)
+        document["fmu_parameters"][TARE] = params.offset(x)
     out.mkdir(parents=True, exist_ok=True)
     (out / "calibration.json").write_text(json.dumps(document, indent=2) + "\n")
     with open(out / "residuals.csv", "w", newline="") as f:
@@ -286,9 +288,8 @@ def report(document):
         se = document["standard_errors"][name]
         unit = " N" if name == TARE else ""
         if se is not None:
-            lines.append(
-                f"  {name} = {value:.4g}{unit} ± {se:.2g}{unit} (standard error, {100 * se / max(abs(value), 1e-12):.1f} %)"
-            )
+            share = f"{100 * se / abs(value):.1f} %" if abs(value) > se else "larger than the value"
+            lines.append(f"  {name} = {value:.4g}{unit} ± {se:.2g}{unit} (standard error, {share})")
         else:
             lines.append(f"  {name} = {value:.4g}{unit}: not determined by these measurements")
     corr = document["correlation"]

@@ -105,7 +105,7 @@ def parser():
     t.add_argument("--settle", type=positive, default=3.0, help="time at rest after the trip [s] (default 3)")
     s = sub.add_parser("strokes", help="pick-up, slack-off and rotating strokes from WITSML time logs")
     s.add_argument("logs", type=Path, nargs="+", help="WITSML 1.4.1 time logs (one well, one period)")
-    s.add_argument("--out", type=Path, required=True, help="output folder: measured.csv and strokes.png")
+    s.add_argument("--out", type=Path, required=True, help="output folder: measured.csv, hangs.csv, strokes.png")
     return p
 
 
@@ -117,7 +117,7 @@ def main(argv=None):
         except WitsmlError as e:
             sys.exit(f"dtd-studies: {e}")
         print(strokes.summary(found, slips, curves))
-        print(f"wrote {args.out / 'measured.csv'} and {args.out / 'strokes.png'}")
+        print(f"wrote {args.out / 'measured.csv'}, hangs.csv and strokes.png")
         return
     # The client's own log of a lost scheduler or worker is a trace; the command says it in a line.
     for name in ["distributed", *(n for n in logging.root.manager.loggerDict if n.startswith("distributed."))]:

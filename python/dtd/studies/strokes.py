@@ -21,7 +21,12 @@ in-slips readings. The rules (each a named constant below):
 - *In-slips readings*: the block moving while the bit stays (bit speed below
   `SLIPS_BIT_M_S`): the hook carries the travelling equipment alone. A stroke's tare is
   the median of the in-slips readings within `TARE_WINDOW_S` of it (else of all); the
-  measured hook load is the stroke's minus its tare."""
+  measured hook load is the stroke's minus its tare.
+- A *hang* (not a stroke: the friction state at rest is anywhere between pick-up and
+  slack-off): after a pick-up the block at rest (slower than `STILL_M_S`) for at least
+  `MIN_HANG_S`; its hook load the median of the samples from `HANG_SETTLE_S` after the
+  stop to the end of the rest or until the hook load falls below `HANG_FRACTION` of the
+  stroke's (the slips set), net of the stroke's tare. Written to hangs.csv."""
 
 import csv
 from dataclasses import asdict, dataclass
@@ -57,6 +62,10 @@ MOBILISE_M = 1.5
 MIN_NET_LOAD_N = 50e3
 SLIPS_BIT_M_S = 0.01
 TARE_WINDOW_S = 900.0
+STILL_M_S = 0.01
+MIN_HANG_S = 20.0
+HANG_SETTLE_S = 5.0
+HANG_FRACTION = 0.5
 RPM = 2.0 * np.pi / 60.0
 
 COLUMNS = [
@@ -94,6 +103,17 @@ class Stroke:
     tare: float
     hook_load_samples: int
     hook_load_spread: float
+
+
+@dataclass(frozen=True)
+class Hang:
+    """The string at rest on the hook after a pick-up: `hook_load` net of the tare [N]."""
+
+    bit_depth: float
+    hook_load: float
+    time: float
+    duration: float
+    hook_load_samples: int
 
 
 def curves(paths):
@@ -233,14 +253,41 @@ def _make(c, times, loads, start, end, operation, speed, slips_t, slips_load):
     )
 
 
+def hangs(c, found):
+    """The hangs after the pick-up strokes `found` (rule in the module's doc)."""
+    block, hook = c["block"], c["hook_load"]
+    speed = np.abs(np.gradient(block.value, block.time))
+    out = []
+    for s in (s for s in found if s.operation == "pick_up"):
+        after = block.time > s.end
+        t, still = block.time[after], speed[after] < STILL_M_S
+        if not still[:3].any():
+            continue
+        first = int(np.argmax(still))
+        moving_again = np.flatnonzero(~still[first:])
+        last = first + (int(moving_again[0]) - 1 if len(moving_again) else len(still) - first - 1)
+        start, end = t[first] + HANG_SETTLE_S, t[last]
+        take = (hook.time >= start) & (hook.time <= end)
+        if end - t[first] < MIN_HANG_S or not take.any():
+            continue
+        net = hook.value[take] - s.tare
+        landed = np.flatnonzero(net < HANG_FRACTION * s.hook_load)
+        net = net[: landed[0]] if len(landed) else net
+        if len(net) == 0:
+            continue
+        out.append(Hang(float(c["bit_depth"].at(start)), float(np.median(net)), float(start), float(end - t[first]),
+                        len(net)))
+    return out
+
+
 def _iso(t):
     return datetime.fromtimestamp(t, timezone.utc).isoformat(timespec="seconds").replace("+00:00", "Z")
 
 
 def run(paths, out):
     """Reads the logs, extracts the strokes, writes measured.csv (the studies' measured
-    CSV: bit_depth, operation, hook_load, and the stroke's details) and strokes.png into
-    `out`; returns (strokes, in-slips readings, curves)."""
+    CSV: bit_depth, operation, hook_load, and the stroke's details), hangs.csv and
+    strokes.png into `out`; returns (strokes, in-slips readings, curves)."""
     c = curves(paths)
     strokes, slips = extract(c)
     if not strokes:
@@ -253,7 +300,14 @@ def run(paths, out):
             row = asdict(s)
             row.update(time=_iso(s.time), start=_iso(s.start), end=_iso(s.end))
             writer.writerow({k: repr(v) if isinstance(v, float) else v for k, v in row.items()})
-    plot(c, strokes, slips, out / "strokes.png")
+    rests = hangs(c, strokes)
+    with open(out / "hangs.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, ["bit_depth", "hook_load", "time", "duration", "hook_load_samples"])
+        writer.writeheader()
+        for h in rests:
+            writer.writerow({**{k: repr(v) if isinstance(v, float) else v for k, v in asdict(h).items()},
+                             "time": _iso(h.time)})
+    plot(c, strokes, slips, rests, out / "strokes.png")
     return strokes, slips, c
 
 
@@ -276,6 +330,13 @@ def summary(strokes, slips, c):
             f"{min(s.hook_load for s in these) / 1e3:.0f}-{max(s.hook_load for s in these) / 1e3:.0f} kN"
         )
     load = slips[1]
+    block = c["block"]
+    up = np.interp(slips[0], block.time, np.gradient(block.value, block.time)) > 0
+    lines.append(
+        f"  in-slips readings with the block going up: {up.sum()}, median {np.median(load[up]) / 1e3:.1f} kN; "
+        f"down: {(~up).sum()}, median {np.median(load[~up]) / 1e3:.1f} kN"
+        if up.any() and (~up).any() else "  in-slips readings in one block direction only"
+    )
     lines.append(
         f"  tare (in slips, {len(load)} readings): median {np.median(load) / 1e3:.1f} kN, "
         f"quartiles {np.percentile(load, 25) / 1e3:.1f}-{np.percentile(load, 75) / 1e3:.1f} kN"
@@ -283,9 +344,15 @@ def summary(strokes, slips, c):
     return "\n".join(lines)
 
 
-def plot(c, strokes, slips, path):
+def _after(strokes, rests):
+    """The pick-up stroke each hang follows."""
+    pick_ups = [s for s in strokes if s.operation == "pick_up"]
+    return [max((s for s in pick_ups if s.end < h.time), key=lambda s: s.end) for h in rests]
+
+
+def plot(c, strokes, slips, rests, path):
     """Raw hook load and block position against time, each stroke shaded and its hook
-    load marked, the in-slips readings dotted."""
+    load marked, the hangs and the in-slips readings dotted."""
     colours = {"pick_up": "tab:red", "slack_off": "tab:blue", "rotating": "tab:green"}
     t0 = c["block"].time[0]
     hours = lambda t: (np.asarray(t) - t0) / 3600.0  # noqa: E731
@@ -302,6 +369,9 @@ def plot(c, strokes, slips, path):
         if these:
             ax1.scatter(hours([s.time for s in these]), [s.raw_hook_load / 1e3 for s in these], color=colour,
                         edgecolor="black", zorder=3, s=18, label=f"{operation.replace('_', '-')} hook load")
+    if rests:
+        ax1.scatter(hours([h.time for h in rests]), [(h.hook_load + s.tare) / 1e3 for h, s in
+                    zip(rests, _after(strokes, rests))], marker="x", color="tab:purple", zorder=3, label="hangs")
     start = datetime.fromtimestamp(t0, timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     ax1.set_ylabel("hook load [kN]")
     ax1.set_title(f"Strokes from the time logs (hours from {start})")
