@@ -127,6 +127,12 @@
     <ScalarVariable name="max_torque" valueReference="35" causality="output" variability="continuous" initial="calculated" description="Largest torque along the string">
       <Real declaredType="Torque" unit="N.m"/>
     </ScalarVariable>
+    <ScalarVariable name="stick_slip_severity" valueReference="36" causality="output" variability="continuous" initial="calculated" description="Stick-slip severity of the bit over the last severity_window seconds, (max - min) / (2 mean) of bit_rotary_speed as drilling logs report it: above 1 the bit stops (full stick-slip); 0 while it does not turn">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="bit_stick_fraction" valueReference="37" causality="output" variability="continuous" initial="calculated" description="Share of the last severity_window seconds the bit stood still">
+      <Real unit="1"/>
+    </ScalarVariable>
     <ScalarVariable name="buckling_margin_min" valueReference="40" causality="output" variability="continuous" initial="calculated" description="Smallest buckling margin along the string: sinusoidal critical load minus compressive effective force (negative = buckled there)">
       <Real declaredType="Force" unit="N"/>
     </ScalarVariable>
@@ -159,6 +165,9 @@
     </ScalarVariable>
     <ScalarVariable name="karnopp_velocity" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Karnopp velocity band: |v| below it counts as at rest; above 0.01 m/s, the slowest real motion (ROP 36 m/h), runs with a warning (slow sliding then counts as sticking, as in the wide stick bands of torsional stick-slip studies); at most 1 m/s, a trip's speed">
       <Real unit="m/s" min="1e-8" max="1" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="karnopp_angular_velocity" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="Band on the angular speed while the string turns (Aarsnes &amp; Shor's omega_c, 1.5 rad/s in their cases): a node counts as at rest when its slip speed is below this times its contact radius; 0 (default) = karnopp_velocity; at most 10 rad/s (95 rpm)">
+      <Real declaredType="AngularVelocity" unit="rad/s" min="0" max="10" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="shoe_depth" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Casing shoe (MD): cased-hole friction factors above, open-hole below; 0 = no casing, mu_static and mu_dynamic everywhere">
       <Real unit="m" min="0" max="20000" start="0.0"/>
@@ -241,6 +250,9 @@
     <ScalarVariable name="pipe_drag_coefficient" valueReference="136" causality="parameter" variability="fixed" initial="exact" description="Viscous mud drag on the moving pipe per length and velocity (0 = paper's model; about 1e3 damps the paper's vertical section critically); drag x max_time_step must stay below the linear mass, or one step would reverse a velocity">
       <Real unit="N.s/m2" min="0" max="10000" start="0.0"/>
     </ScalarVariable>
+    <ScalarVariable name="mud_damping_scale" valueReference="138" causality="parameter" variability="fixed" initial="exact" description="Scale of the laminar Couette drag of the mud (plastic viscosity) on the moving and turning pipe, on with the fluid: 1 = the formula (2 pi PV / ln(r_h/r_p) axially, 4 pi PV r_p2 r_h2 / (r_h2 - r_p2) in rotation; 0.24 N.s/m2 and 1.6e-3 N.m.s/rad per m for 5-in pipe in an 8.5-in hole at 20 cP), 0 = none; at most 1000">
+      <Real unit="1" min="0" max="1000" start="0.0"/>
+    </ScalarVariable>
     <ScalarVariable name="bit_nozzle_area" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="Total flow area of the bit nozzles (0 = no bit pressure drop; bits have 2e-4 to 1.5e-3 m2, 0.3-2.3 in2); otherwise at least 2e-5 m2 (one 7/32-in nozzle, the smallest made) and at most 5e-3 m2 (six 1-1/4-in nozzles, beyond the largest bits)">
       <Real unit="m2" min="0" max="0.005" start="0.0"/>
     </ScalarVariable>
@@ -258,6 +270,18 @@
     </ScalarVariable>
     <ScalarVariable name="torsional_damping" valueReference="154" causality="parameter" variability="fixed" initial="exact" description="Viscous moment of the mud on the turning pipe per metre of string and rad/s (0 = none): laminar Couette flow of a 20 cP mud between 5-in pipe and an 8.5-in hole gives 1.6e-3; at most 100, and torsional_damping x max_time_step must stay below the pipe's polar inertia per length (0.093 kg.m2/m for 5-in pipe), or one step would reverse a rotation">
       <Real unit="N.s/rad" min="0" max="100" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="torsional_damping_rate" valueReference="157" causality="parameter" variability="fixed" initial="exact" description="Viscous damping of the rotation in proportion to the pipe's polar inertia: moment -k_t rho J omega per length (Aarsnes &amp; Shor's k_t as a rate; their code's well B applies 0.083/s); 0 = none; at most 100/s, and its product with max_time_step must stay below 1">
+      <Real unit="1/s" min="0" max="100" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="severity_window" valueReference="158" causality="parameter" variability="fixed" initial="exact" description="Moving window of stick_slip_severity and bit_stick_fraction (drilling logs use 5-30 s, a few stick-slip periods); from 0.01 s to 600 s">
+      <Real unit="s" min="0.01" max="600" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="internal_damping" valueReference="155" causality="parameter" variability="fixed" initial="exact" description="Retardation time eta of the torsional strain rate (Kelvin-Voigt): torque G J (dtheta/ds + eta domega/ds); it damps a torsional wave of angular frequency W by the ratio eta W / 2, so the mesh's shortest waves most (see docs/rotation.md); 0 = none; at most 1e-2 s">
+      <Real unit="s" min="0" max="0.01" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="set_point_filter_time" valueReference="156" causality="parameter" variability="fixed" initial="exact" description="Time constant of a first-order filter on the speed loop's set point (speed_controlled; Aarsnes &amp; Shor 2018 use 1 s); 0 = none; at most 100 s">
+      <Real unit="s" min="0" max="100" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="bottom_offset" valueReference="160" causality="parameter" variability="fixed" initial="exact" description="Hole bottom below the bit at the start (bit_model = on_bottom; 0 = on bottom); at most 100 m, three stands: a bit further off bottom is tripping, not drilling">
       <Real unit="m" min="0" max="100" start="0.0"/>
@@ -374,9 +398,11 @@
       <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>
@@ -404,9 +430,11 @@
       <Unknown index="28"/>
       <Unknown index="29"/>
       <Unknown index="30"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="95"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="103"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -49,6 +49,11 @@ pub struct Section {
     /// where joints touch; `None`: the pipe OD / 2 (SPEC §6).
     #[serde(default)]
     pub contact_radius: Option<f64>,
+    /// Polar moment J of the torsional field [m⁴] where it is not the pipe body's (an
+    /// equivalent section standing for a BHA of several components); `None`: the body's
+    /// π (OD⁴ − ID⁴) / 32. Stresses always take the body's.
+    #[serde(default)]
+    pub polar_moment: Option<f64>,
 }
 
 impl Section {
@@ -64,6 +69,7 @@ impl Section {
             length: None,
             shear_modulus: None,
             contact_radius: None,
+            polar_moment: None,
         }
     }
 
@@ -82,7 +88,12 @@ impl Section {
     /// the axial field uses (linear mass / A_s, tool joints included), so the torsional
     /// wave speed is sqrt(G A_s / linear mass).
     pub fn polar_inertia_per_length(&self) -> f64 {
-        self.linear_mass * self.polar_moment() / self.steel_area()
+        self.linear_mass * self.torsional_polar_moment() / self.steel_area()
+    }
+
+    /// Polar moment J of the torsional field [m⁴]: as given, else the body's.
+    pub fn torsional_polar_moment(&self) -> f64 {
+        self.polar_moment.unwrap_or_else(|| self.polar_moment())
     }
 
     /// Steel cross-section area A_s of the pipe body [m²].
@@ -161,6 +172,10 @@ impl Section {
         }
         if let Some(g) = self.shear_modulus {
             require_within(&name("shear_modulus"), g, SHEAR_MODULUS_PA, "Pa")?;
+        }
+        if let Some(j) = self.polar_moment {
+            // From a pencil (a 1 cm rod) to a 1.5 m solid shaft, beyond any string.
+            require_within(&name("polar_moment"), j, (1e-9, 0.5), "m4")?;
         }
         if let Some(r) = self.contact_radius {
             require_within(
@@ -297,7 +312,7 @@ impl DrillString {
             let section: Section = record.deserialize(Some(&headers)).map_err(|e| {
                 let message = match e.kind() {
                     csv::ErrorKind::Deserialize { err, .. } => format!(
-                        "field `{}`: {} (columns: name,od,id,linear_mass,young_modulus,poisson_ratio,length and optionally shear_modulus,contact_radius, in SI units)",
+                        "field `{}`: {} (columns: name,od,id,linear_mass,young_modulus,poisson_ratio,length and optionally shear_modulus,contact_radius,polar_moment, in SI units)",
                         err.field()
                             .and_then(|f| headers.get(f as usize))
                             .unwrap_or("?"),

@@ -93,6 +93,10 @@ pub struct Fluid {
     /// [N·s/m²]: the optional damping of SPEC §2. 0 (the default) keeps the paper's model,
     /// which has none.
     pub pipe_drag_coefficient: f64,
+    /// Scale of the laminar Couette drag of the mud on the moving and turning pipe
+    /// ([`Fluid::couette_damping`]), on with the fluid: 1 (the default) = the formula,
+    /// 0 = none.
+    pub mud_damping_scale: f64,
     /// Total flow area of the bit nozzles A_n [m²]; 0 = no bit pressure drop.
     pub bit_nozzle_area: f64,
 }
@@ -110,6 +114,7 @@ impl Default for Fluid {
             annulus_back_pressure: 0.0,
             hole_diameter: 8.5 * crate::drillstring::INCH_M,
             pipe_drag_coefficient: 0.0,
+            mud_damping_scale: 0.0,
             bit_nozzle_area: 0.0,
         }
     }
@@ -147,6 +152,7 @@ impl Fluid {
         require_non_negative("pump_rate", self.pump_rate)?;
         require_positive("hole_diameter", self.hole_diameter)?;
         require_non_negative("pipe_drag_coefficient", self.pipe_drag_coefficient)?;
+        require_non_negative("mud_damping_scale", self.mud_damping_scale)?;
         require_non_negative("bit_nozzle_area", self.bit_nozzle_area)?;
         if self.bit_nozzle_area > 0.0 && self.bit_nozzle_area < MIN_NOZZLE_AREA_M2 {
             return Err(Error::param(
@@ -172,6 +178,26 @@ impl Fluid {
         } else {
             0.0
         }
+    }
+
+    /// Viscous drag of the mud on a pipe of outer diameter `od` [m] centred in the hole,
+    /// per length, times `mud_damping_scale` (0 without mud): (axial [N·s/m²], torsional
+    /// [N·m·s/rad per m]). Laminar Couette flow of a Newtonian fluid of the plastic
+    /// viscosity μ = PV between the pipe (radius r_p) and the wall (r_h) at rest: the pipe
+    /// moving axially at v feels 2 π μ v / ln(r_h/r_p), turning at ω the moment
+    /// 4 π μ ω r_p² r_h² / (r_h² − r_p²) (SPEC §10; Bird, Stewart & Lightfoot, *Transport
+    /// Phenomena*, 2002, §2.4 and Example 3.6-3). The yield point adds a resistance that
+    /// does not grow with the speed (a Bingham mud sheared across the whole gap feels
+    /// about 2 π r_p² τ_y per length in rotation): a friction, not a damping, left out.
+    pub fn couette_damping(&self, od: f64) -> (f64, f64) {
+        if !self.enabled || od >= self.hole_diameter {
+            return (0.0, 0.0);
+        }
+        let mu = self.mud_damping_scale * self.plastic_viscosity;
+        let (rp, rh) = (0.5 * od, 0.5 * self.hole_diameter);
+        let axial = 2.0 * std::f64::consts::PI * mu / (rh / rp).ln();
+        let torsional = 4.0 * std::f64::consts::PI * mu * rp * rp * rh * rh / (rh * rh - rp * rp);
+        (axial, torsional)
     }
 
     /// Density of the mud the string sits in (0 when the fluid is disabled) [kg/m³].

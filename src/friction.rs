@@ -51,6 +51,30 @@ impl InitialFriction {
     }
 }
 
+/// What a node whose load exceeds μ_s N feels while it is still inside the band.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Breakaway {
+    /// Karnopp (Eq. 7): it slides at once, with μ_d N against the load.
+    #[default]
+    Karnopp,
+    /// Aarsnes & Shor (2018, Eq. 22): friction stays at μ_s N against the load until the
+    /// node leaves the band; only then does it drop to μ_d N.
+    StaticInBand,
+}
+
+/// The normal force the wall friction is proportional to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum NormalForce {
+    /// Eq. 4: tension × curvature, weight and the centripetal term (soft string).
+    #[default]
+    SoftString,
+    /// The weight component normal to the pipe only, q g sin φ (Aarsnes & Shor 2018,
+    /// Eq. 6: no tension × curvature).
+    WeightOnly,
+}
+
 /// Friction parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -63,6 +87,14 @@ pub struct FrictionConfig {
     pub mu_dynamic: f64,
     /// Karnopp velocity band δ [m/s].
     pub karnopp_velocity: f64,
+    /// Band on the angular speed instead [rad/s] while the string turns: a node counts as
+    /// at rest when its slip speed |w| is below this times its contact radius (Aarsnes &
+    /// Shor's ω_c, 1.5 rad/s in their cases); 0 (the default) = `karnopp_velocity`.
+    pub karnopp_angular_velocity: f64,
+    /// Friction of a node breaking free inside the band.
+    pub breakaway: Breakaway,
+    /// Normal force of the wall friction.
+    pub normal_force: NormalForce,
     /// Friction state at rest before the first step.
     pub initial: InitialFriction,
     /// Casing shoe [m MD]: above it the cased-hole factors apply, below it the open-hole
@@ -91,6 +123,9 @@ impl Default for FrictionConfig {
             mu_static: 0.25,
             mu_dynamic: 0.2,
             karnopp_velocity: 1e-4,
+            karnopp_angular_velocity: 0.0,
+            breakaway: Breakaway::Karnopp,
+            normal_force: NormalForce::SoftString,
             initial: InitialFriction::PickUp,
             shoe_depth: 0.0,
             mu_cased: 0.2,
@@ -140,7 +175,18 @@ impl FrictionConfig {
                 ("mu_open", self.mu_open),
             )?;
         }
+        require_non_negative("karnopp_angular_velocity", self.karnopp_angular_velocity)?;
         require_positive("karnopp_velocity", self.karnopp_velocity)
+    }
+
+    /// The band of a turning node of contact radius `contact_radius` [m]: δ, or ω_c r_c
+    /// with a band on the angular speed [m/s].
+    pub fn turning_band(&self, contact_radius: f64) -> f64 {
+        if self.karnopp_angular_velocity > 0.0 {
+            self.karnopp_angular_velocity * contact_radius
+        } else {
+            self.karnopp_velocity
+        }
     }
 
     /// Friction factors of the stretch of hole from `md_top` to `md_bottom` [m MD]: the
@@ -301,7 +347,9 @@ fn length(a: f64, t: f64) -> f64 {
 /// step. Stick when |w| < δ, or when sliding friction would turn w back (w'·w < 0) within
 /// the step, **and** |R| <= μ_s N: both velocities are then held and friction = −R. Else
 /// the node slides with μ_d N against w (against R when it starts from rest); its state is
-/// `Turning` when the tangential share of that direction exceeds the axial one.
+/// `Turning` when the tangential share of that direction exceeds the axial one. With
+/// `static_in_band` ([`Breakaway::StaticInBand`]) a node inside the band that does not
+/// stick slides against R with μ_s N, not μ_d N.
 ///
 /// With `slip = r_tangential = 0` this is exactly [`karnopp_friction`]: |w| = |v| and
 /// w/|w| = sign(v) in floating point too.
@@ -313,8 +361,9 @@ pub fn combined_karnopp(
     breakaway: f64,
     sliding: f64,
     band: f64,
+    static_in_band: bool,
 ) -> CombinedOutcome {
-    let slide_against = |a: f64, t: f64| {
+    let slide_against = |a: f64, t: f64, sliding: f64| {
         let norm = length(a, t);
         // t = 0: exactly ±1 along the axis, as the one-dimensional law.
         let (ua, ut) = if norm == 0.0 {
@@ -339,25 +388,27 @@ pub fn combined_karnopp(
             },
         }
     };
-    let stick_or_break = || {
-        if length(r_axial, r_tangential) <= breakaway {
+    // The friction that brings the node to rest within the step: R and its momentum.
+    let stop = (r_axial + v / mobility.0, r_tangential + slip / mobility.1);
+    let stick_or_break = |breaking: f64| {
+        if length(stop.0, stop.1) <= breakaway {
             CombinedOutcome {
-                axial: -r_axial,
-                tangential: -r_tangential,
+                axial: -stop.0,
+                tangential: -stop.1,
                 state: NodeFriction::Stick,
             }
         } else {
-            slide_against(r_axial, r_tangential)
+            slide_against(stop.0, stop.1, breaking)
         }
     };
     if length(v, slip) < band {
-        return stick_or_break();
+        return stick_or_break(if static_in_band { breakaway } else { sliding });
     }
-    let slide = slide_against(v, slip);
+    let slide = slide_against(v, slip, sliding);
     let v_next = v + (r_axial + slide.axial) * mobility.0;
     let slip_next = slip + (r_tangential + slide.tangential) * mobility.1;
     if v_next * v + slip_next * slip < 0.0 {
-        stick_or_break()
+        stick_or_break(sliding)
     } else {
         slide
     }
@@ -368,7 +419,8 @@ mod tests {
     use super::*;
 
     // Compared with: the one-dimensional law of Eq. 7, which the combined law must equal
-    // exactly when nothing turns.
+    // exactly when nothing turns, wherever the node's momentum plays no part: a node at
+    // rest (v = 0), and a node that slides on (the stick test does not run).
     #[test]
     fn combined_law_without_rotation_equals_one_dimensional_karnopp() {
         let mut seed = 12345u64;
@@ -378,17 +430,76 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
         };
-        for _ in 0..100_000 {
-            let v = next() * 10f64.powf(next() * 4.0 - 3.0);
+        let mut compared = [0, 0];
+        for k in 0..200_000 {
+            let v = if k % 2 == 0 {
+                0.0
+            } else {
+                next() * 10f64.powf(next() * 4.0 - 3.0)
+            };
             let r = next() * 1e4;
             let n = (next() + 1.0) * 1e4;
             let dtm = (next() + 1.0) * 1e-6;
             let one = karnopp_friction(v, r, dtm, 0.25 * n, 0.2 * n, 1e-4);
-            let two = combined_karnopp((v, 0.0), (r, 0.0), (dtm, 1e-6), 0.25 * n, 0.2 * n, 1e-4);
+            let slides_on = v.abs() >= 1e-4 && (v + (r - 0.2 * n * v.signum()) * dtm) * v >= 0.0;
+            if v != 0.0 && !slides_on {
+                continue;
+            }
+            compared[usize::from(slides_on)] += 1;
+            let two = combined_karnopp(
+                (v, 0.0),
+                (r, 0.0),
+                (dtm, 1e-6),
+                0.25 * n,
+                0.2 * n,
+                1e-4,
+                false,
+            );
             assert_eq!(one.force, two.axial, "v {v} r {r}");
             assert_eq!(one.state, two.state);
             assert_eq!(two.tangential, 0.0);
         }
+        assert!(compared.iter().all(|&c| c > 10_000), "{compared:?}");
+    }
+
+    // Compared with: Coulomb friction that stops a moving node only when it can, set-valued
+    // at rest (Moreau's time stepping; Aarsnes & Shor 2018, Eq. 20-22). A node inside the
+    // band whose momentum over the step, m w / Δt, needs more than μ_s N to stop is not held:
+    // it slides on, decelerated by μ_d N (Karnopp) or μ_s N (static in band); one whose
+    // momentum and load need less stops, with exactly that friction.
+    #[test]
+    fn moving_node_sticks_only_when_friction_can_stop_it_within_the_step() {
+        let (breakaway, sliding, band) = (250.0, 200.0, 0.1);
+        let mobility = (1e-4, 1e-4); // Δt / m: 1 kg·m/s of momentum per 1e4 N over the step
+        let w = (0.0, 0.05); // inside the band, 500 N of momentum over the step
+        for (static_in_band, friction) in [(false, sliding), (true, breakaway)] {
+            let out = combined_karnopp(
+                w,
+                (0.0, 0.0),
+                mobility,
+                breakaway,
+                sliding,
+                band,
+                static_in_band,
+            );
+            assert_ne!(out.state, NodeFriction::Stick);
+            assert_eq!((out.axial, out.tangential), (0.0, -friction));
+        }
+        let slow = combined_karnopp(
+            (0.0, 0.01),
+            (0.0, 100.0),
+            mobility,
+            breakaway,
+            sliding,
+            band,
+            false,
+        );
+        assert_eq!(slow.state, NodeFriction::Stick);
+        assert!(
+            (slow.tangential + 200.0).abs() < 1e-9,
+            "{}",
+            slow.tangential
+        );
     }
 
     // Compared with: Coulomb's law in two dimensions, the sliding force is μ_d N against
@@ -396,7 +507,15 @@ mod tests {
     #[test]
     fn sliding_friction_acts_against_the_slip_vector() {
         let (v, slip, n) = (0.1, 0.4, 1000.0);
-        let out = combined_karnopp((v, slip), (0.0, 0.0), (1e-9, 1e-9), 0.25 * n, 0.2 * n, 1e-4);
+        let out = combined_karnopp(
+            (v, slip),
+            (0.0, 0.0),
+            (1e-9, 1e-9),
+            0.25 * n,
+            0.2 * n,
+            1e-4,
+            false,
+        );
         let norm = v.hypot(slip);
         assert!((out.axial + 0.2 * n * v / norm).abs() < 1e-9);
         assert!((out.tangential + 0.2 * n * slip / norm).abs() < 1e-9);
@@ -410,6 +529,7 @@ mod tests {
             breakaway,
             sliding,
             1e-4,
+            false,
         );
         assert_eq!(held.state, NodeFriction::Stick);
         let freed = combined_karnopp(
@@ -419,7 +539,21 @@ mod tests {
             breakaway,
             sliding,
             1e-4,
+            false,
         );
         assert_eq!(freed.state, NodeFriction::Turning);
+        // Aarsnes & Shor: inside the band the breaking node keeps μ_s N against R.
+        let static_band = combined_karnopp(
+            (0.0, 0.0),
+            (100.0, 300.0),
+            (1e-6, 1e-6),
+            breakaway,
+            sliding,
+            1e-4,
+            true,
+        );
+        let load = 100f64.hypot(300.0);
+        assert!((static_band.tangential + breakaway * 300.0 / load).abs() < 1e-9);
+        assert!((static_band.axial + breakaway * 100.0 / load).abs() < 1e-9);
     }
 }

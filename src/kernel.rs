@@ -152,6 +152,8 @@ pub struct Torsion<'a> {
     pub torques: &'a mut [f64],
     /// Torsional damping of each node [N·m·s/rad].
     pub damping: &'a [f64],
+    /// Kelvin-Voigt retardation time η of the torque, T = G J (θ_s + η ω_s) [s].
+    pub retardation: f64,
     /// Torque on bit over the step [N·m].
     pub torque_on_bit: f64,
 }
@@ -251,8 +253,9 @@ fn slide_or_test(
 
 /// The two-dimensional Karnopp law ([`crate::friction::combined_karnopp`], SPEC §6)
 /// without branches: slip w = (`v`, `slip`), load R = (`r_axial`, `r_tangential`),
-/// `mobility` = (Δt/m, Δt r_c²/I). Returns (whether the stick test ran, axial friction,
-/// tangential friction, state); the node is held this step when the state is `Stick`.
+/// `mobility` = (Δt/m, Δt r_c²/I), `static_in_band` as there. Returns (whether the stick
+/// test ran, axial friction, tangential friction, state); the node is held this step when
+/// the state is `Stick`.
 ///
 /// Both directions the law may slide in (against w, and against R when the stick test
 /// fails) and both lengths |w|, |R| are computed and the outcome selected, bit for bit
@@ -265,14 +268,23 @@ pub fn combined_update(
     breakaway: f64,
     sliding: f64,
     band: f64,
+    static_in_band: bool,
 ) -> (bool, f64, f64, NodeFriction) {
     let (test, axial, tangential, state) = slide_or_test(w, r, mobility, sliding, band);
-    let load = length(r.0, r.1);
+    // The friction that brings the node to rest within the step: R and its momentum.
+    let stop = (r.0 + w.0 / mobility.0, r.1 + w.1 / mobility.1);
+    let load = length(stop.0, stop.1);
     let stick = test & (load <= breakaway);
-    // Sliding against R when the stick test ran and failed.
-    let (ra, rt, rs) = slide_against(r.0, r.1, load, sliding);
+    // Sliding against that when the stick test ran and failed: with μ_s N inside the
+    // band under `static_in_band`, else μ_d N.
+    let breaking = if static_in_band & (length(w.0, w.1) < band) {
+        breakaway
+    } else {
+        sliding
+    };
+    let (ra, rt, rs) = slide_against(stop.0, stop.1, load, breaking);
     if stick {
-        (true, -r.0, -r.1, NodeFriction::Stick)
+        (true, -stop.0, -stop.1, NodeFriction::Stick)
     } else if test {
         (true, ra, rt, rs)
     } else {
@@ -316,8 +328,11 @@ pub struct Step {
     pub hook: f64,
     /// Effective force on the bit [N].
     pub bit_force: f64,
-    /// Karnopp velocity band δ [m/s].
+    /// Karnopp velocity band δ [m/s] of the string that does not turn (the turning one
+    /// takes each node's [`Mesh::node_turning_band`]).
     pub band: f64,
+    /// Friction stays μ_s N inside the band ([`crate::friction::Breakaway::StaticInBand`]).
+    pub static_in_band: bool,
 }
 
 /// [`step`] for AVX2 + FMA, selected at run time (the baseline without them).
@@ -432,7 +447,8 @@ fn axial_node_pass(mesh: &Mesh, scratch: &Scratch, nodes: Nodes<'_>, s: Step) {
 }
 
 /// The torsional field beside Eq. 15 at the free nodes 1..n of the turning string: torque
-/// G J (θ_i − θ_{i+1}) / Δs of every segment from the old angles, then per node the
+/// G J (θ_i − θ_{i+1} + η (ω_i − ω_{i+1})) / Δs of every segment from the old angles and
+/// speeds, then per node the
 /// axial and tangential loads, [`combined_update`], and both velocities and positions.
 #[inline(always)]
 fn turning_node_pass(
@@ -443,7 +459,7 @@ fn turning_node_pass(
     s: Step,
 ) {
     let n = mesh.segments();
-    let (dt, band) = (s.dt, s.band);
+    let dt = s.dt;
     let (u, v, forces) = (nodes.displacement, nodes.velocity, nodes.forces);
     let (friction_force, node_friction) = (nodes.friction_force, nodes.node_friction);
     let Torsion {
@@ -452,14 +468,18 @@ fn turning_node_pass(
         friction_moment,
         torques,
         damping,
+        retardation,
         torque_on_bit,
     } = torsion;
     {
         let (theta_top, theta_bottom) = (&theta[..n], &theta[1..=n]);
+        let (omega_top, omega_bottom) = (&omega[..n], &omega[1..=n]);
         let stiffness = &mesh.seg_torsional_stiffness[..n];
         let torques = &mut torques[..n];
         for i in 0..n {
-            torques[i] = stiffness[i] * (theta_top[i] - theta_bottom[i]);
+            let twist = theta_top[i] - theta_bottom[i];
+            let rate = omega_top[i] - omega_bottom[i];
+            torques[i] = stiffness[i] * (twist + retardation * rate);
         }
     }
     let inner = n - 1;
@@ -480,7 +500,8 @@ fn turning_node_pass(
         dtm: &scratch.dt_over_mass[1..n],
         dt_mobility: &scratch.dt_mobility[1..n],
         dt_over_inertia: &scratch.dt_over_inertia[1..n],
-        band,
+        band: &mesh.node_turning_band[1..n],
+        static_in_band: s.static_in_band,
     };
     let (uu, vv) = (&mut u[1..n], &mut v[1..n]);
     let (th, om) = (&mut theta[1..n], &mut omega[1..n]);
@@ -511,7 +532,7 @@ fn turning_node_pass(
                 (r, moment * free.inverse_rc[j]),
                 (dtm, free.dt_mobility[j]),
                 free.sl_up[j] + free.sl_down[j],
-                band,
+                free.band[j],
             );
             let v_new = v + (r + axial) * dtm;
             let omega_new = omega + (moment + rc * tangential) * free.dt_over_inertia[j];
@@ -554,7 +575,7 @@ fn turning_node_pass(
             scratch.stick_share[n - 1] + 0.0,
             scratch.slide_share[n - 1] + 0.0,
         ),
-        band,
+        (mesh.node_turning_band[n], s.static_in_band),
     );
     (
         _,
@@ -587,7 +608,8 @@ struct FreeNodes<'a> {
     dtm: &'a [f64],
     dt_mobility: &'a [f64],
     dt_over_inertia: &'a [f64],
-    band: f64,
+    band: &'a [f64],
+    static_in_band: bool,
 }
 
 impl FreeNodes<'_> {
@@ -610,14 +632,15 @@ impl FreeNodes<'_> {
                 self.st_up[j] + self.st_down[j],
                 self.sl_up[j] + self.sl_down[j],
             ),
-            self.band,
+            (self.band[j], self.static_in_band),
         )
     }
 }
 
 /// One node of the turning string over the step: velocity and rotary speed (`v`, `ω`),
 /// axial load R and moment M without friction, contact radius r_c and 1/r_c, the
-/// mobilities (Δt/m, Δt r_c²/I, Δt/I), and the friction limits (μ_s N, μ_d N). Returns
+/// mobilities (Δt/m, Δt r_c²/I, Δt/I), the friction limits (μ_s N, μ_d N), and the band
+/// and [`crate::friction::Breakaway`] of [`combined_update`]. Returns
 /// (whether the stick test ran, friction force, friction moment, state, new v, new ω): a
 /// node that sticks is held.
 #[inline(always)]
@@ -627,7 +650,7 @@ fn turning_node(
     (rc, inverse_rc): (f64, f64),
     (dt_over_mass, dt_mobility, dt_over_inertia): (f64, f64, f64),
     (breakaway, sliding): (f64, f64),
-    band: f64,
+    (band, static_in_band): (f64, bool),
 ) -> (bool, f64, f64, NodeFriction, f64, f64) {
     let (test, axial, tangential, state) = combined_update(
         (v, rc * omega),
@@ -636,6 +659,7 @@ fn turning_node(
         breakaway,
         sliding,
         band,
+        static_in_band,
     );
     let stick = state == NodeFriction::Stick;
     let v_new = v + (r + axial) * dt_over_mass;

@@ -31,7 +31,7 @@
 use crate::drillstring::{DrillString, Section};
 use crate::error::{Error, Result, require_positive};
 use crate::fluid::{Fluid, GRAVITY_M_S2};
-use crate::friction::FrictionConfig;
+use crate::friction::{FrictionConfig, NormalForce};
 use crate::integrity::SegmentLimits;
 use crate::limits::MAX_SEGMENTS;
 use crate::well::Well;
@@ -45,8 +45,11 @@ pub struct Mesh {
     pub node_mass: Vec<f64>,
     /// Node share of the distributed load f, (f_{i−1}Δs_{i−1} + f_iΔs_i)/2 [N].
     pub node_load: Vec<f64>,
-    /// Mud drag of the node, coefficient × (Δs_{i−1} + Δs_i)/2 [N·s/m].
+    /// Mud drag of the node, (coefficient + Couette drag) × (Δs_{i−1} + Δs_i)/2 [N·s/m].
     pub node_drag: Vec<f64>,
+    /// Couette mud drag on the turning node, per-length coefficient × (Δs_{i−1} + Δs_i)/2
+    /// [N·m·s/rad] ([`Fluid::couette_damping`]).
+    pub node_mud_torsional_drag: Vec<f64>,
     /// Inner pressure at each node [Pa].
     pub inner_pressure: Vec<f64>,
     /// Annular pressure at each node [Pa].
@@ -59,10 +62,11 @@ pub struct Mesh {
     pub seg_pressure_term: Vec<f64>,
     /// Distributed load f = q_e g cos φ − π D_o τ_wo − A_o G_o [N/m] (Eq. 14, SPEC §2).
     pub seg_load: Vec<f64>,
-    /// Curvature k = |κ| [1/m].
+    /// Curvature k = |κ| the contact force sees [1/m] (0 with a weight-only normal force).
     pub seg_curvature: Vec<f64>,
     /// q_e g κ_z: buoyed weight per length times the vertical component of the curvature
-    /// vector κ = dt/ds [N/m²] (q_e g k n_z in the paper's Frenet terms).
+    /// vector κ = dt/ds [N/m²] (q_e g k n_z in the paper's Frenet terms; 0 with a
+    /// weight-only normal force).
     pub seg_weight_curvature: Vec<f64>,
     /// (q_e g)² (1 − t_z²) = (q_e g sin φ)²: the squared weight component normal to the
     /// pipe [N²/m²]: (q_e g)² (n_z² + b_z²) in the paper's terms.
@@ -103,6 +107,9 @@ pub struct Mesh {
     /// Contact radius r_c of each node [m]: the larger of its segments' (where a collar
     /// meets pipe, the collar touches the wall).
     pub node_contact_radius: Vec<f64>,
+    /// Karnopp band of each node while the string turns [m/s]
+    /// ([`FrictionConfig::turning_band`] of its contact radius).
+    pub node_turning_band: Vec<f64>,
     /// Pressures and bit forces of the circulation at the current pump rate.
     pub hydraulics: Hydraulics,
     /// The mud and its circulation the fluid terms were computed for.
@@ -210,6 +217,7 @@ impl Mesh {
             node_mass: vec![0.0; n_seg + 1],
             node_load: vec![0.0; n_seg + 1],
             node_drag: vec![0.0; n_seg + 1],
+            node_mud_torsional_drag: vec![0.0; n_seg + 1],
             inner_pressure: vec![0.0; n_seg + 1],
             annular_pressure: vec![0.0; n_seg + 1],
             seg_length: Vec::with_capacity(n_seg),
@@ -235,6 +243,7 @@ impl Mesh {
             node_inverse_inertia: Vec::new(),
             node_tangential_mobility: Vec::new(),
             node_inverse_contact_radius: Vec::new(),
+            node_turning_band: Vec::new(),
             hydraulics: Hydraulics::default(),
             fluid: fluid.clone(),
             seg_pipe: Vec::with_capacity(n_seg),
@@ -253,9 +262,14 @@ impl Mesh {
             mesh.seg_length.push(*ds);
             mesh.seg_stiffness.push(ea / ds);
             let t = frame.tangent;
-            mesh.seg_curvature.push(frame.curvature());
+            // Weight-only normal force (Aarsnes & Shor): the contact force sees no curvature.
+            let seen = match friction.normal_force {
+                NormalForce::SoftString => 1.0,
+                NormalForce::WeightOnly => 0.0,
+            };
+            mesh.seg_curvature.push(seen * frame.curvature());
             mesh.seg_weight_curvature
-                .push(buoyed_weight * frame.curvature_vector.z);
+                .push(seen * buoyed_weight * frame.curvature_vector.z);
             mesh.seg_weight_normal_sq
                 .push(buoyed_weight * buoyed_weight * (t.x * t.x + t.y * t.y));
             mesh.seg_linear_mass.push(section.linear_mass);
@@ -280,11 +294,13 @@ impl Mesh {
             ));
             let wave_speed = (section.young_modulus * steel / section.linear_mass).sqrt();
             mesh.cfl_limit = mesh.cfl_limit.min(ds / wave_speed);
+            let (couette_axial, couette_torsional) = fluid.couette_damping(section.od);
             for node in [i, i + 1] {
                 mesh.node_mass[node] += 0.5 * section.linear_mass * ds;
-                mesh.node_drag[node] += 0.5 * fluid.effective_drag() * ds;
+                mesh.node_drag[node] += 0.5 * (fluid.effective_drag() + couette_axial) * ds;
+                mesh.node_mud_torsional_drag[node] += 0.5 * couette_torsional * ds;
             }
-            let gj = section.shear_modulus() * section.polar_moment();
+            let gj = section.shear_modulus() * section.torsional_polar_moment();
             mesh.seg_torsional_stiffness.push(gj / ds);
             mesh.seg_contact_radius.push(section.contact_radius());
             let torsional_speed = (gj / section.polar_inertia_per_length()).sqrt();
@@ -306,6 +322,9 @@ impl Mesh {
             .collect();
         mesh.node_inverse_contact_radius =
             mesh.node_contact_radius.iter().map(|r| 1.0 / r).collect();
+        mesh.node_turning_band = (mesh.node_contact_radius.iter())
+            .map(|&r| friction.turning_band(r))
+            .collect();
         mesh.seg_pressure_term = vec![0.0; n_seg];
         mesh.seg_load = vec![0.0; n_seg];
         mesh.apply_fluid();

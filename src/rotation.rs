@@ -15,6 +15,8 @@
 //! 300 N·m·s/rad for 5-in pipe; P ≫ ζ is a stiff drive that reflects torsional waves) and
 //! I in N·m/rad (a torsional spring to the set-point angle).
 
+use std::collections::VecDeque;
+
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, require_non_negative, require_positive};
@@ -48,6 +50,20 @@ pub struct RotationConfig {
     /// Viscous moment of the mud on the turning pipe, m_d = −c ω per length
     /// [N·m·s/rad per m]; 0 (the default) adds no damping.
     pub torsional_damping: f64,
+    /// Viscous damping of the rotation in proportion to the pipe's own inertia: the
+    /// moment −k_t ρ J ω per length (Aarsnes & Shor 2018, Eq. 3: their k_t, a rate)
+    /// [1/s]; 0 (the default) = none.
+    pub torsional_damping_rate: f64,
+    /// Retardation time η of the pipe's torsional strain rate (Kelvin-Voigt): the torque
+    /// is T = G J (θ_s + η ω_s) [s]. It damps a torsional wave of angular frequency Ω by
+    /// the ratio η Ω / 2.
+    pub internal_damping: f64,
+    /// Time constant of the first-order filter the speed loop's set point passes through
+    /// (Aarsnes & Shor 2018: 1 s) [s]; 0 (the default) = no filter.
+    pub set_point_filter_time: f64,
+    /// Length of the moving window of the stick-slip severity and the bit's stick
+    /// fraction [s].
+    pub severity_window: f64,
 }
 
 impl Default for RotationConfig {
@@ -62,6 +78,10 @@ impl Default for RotationConfig {
             speed_loop_i_gain: 3.0e4,
             top_drive_torque_limit: 6.0e4,
             torsional_damping: 0.0,
+            torsional_damping_rate: 0.0,
+            internal_damping: 0.0,
+            set_point_filter_time: 0.0,
+            severity_window: 10.0,
         }
     }
 }
@@ -73,6 +93,10 @@ impl RotationConfig {
         require_non_negative("speed_loop_p_gain", self.speed_loop_p_gain)?;
         require_non_negative("speed_loop_i_gain", self.speed_loop_i_gain)?;
         require_positive("top_drive_torque_limit", self.top_drive_torque_limit)?;
+        require_non_negative("internal_damping", self.internal_damping)?;
+        require_non_negative("torsional_damping_rate", self.torsional_damping_rate)?;
+        require_non_negative("set_point_filter_time", self.set_point_filter_time)?;
+        require_positive("severity_window", self.severity_window)?;
         require_non_negative("torsional_damping", self.torsional_damping)
     }
 }
@@ -82,6 +106,9 @@ impl RotationConfig {
 pub struct TopDriveState {
     /// Speed set point (speed-controlled) or imposed speed (kinematic) [rad/s].
     pub set_point: f64,
+    /// The set point after the set-point filter, which the speed loop follows [rad/s].
+    #[serde(default)]
+    pub filtered_set_point: f64,
     /// Rotary speed of the quill = the top node [rad/s].
     pub speed: f64,
     /// Angular acceleration of the quill over the last internal step [rad/s²].
@@ -96,7 +123,9 @@ pub struct TopDriveState {
 /// the top node's own `node_inertia`) loaded by the string's net moment `load` [N·m]
 /// (everything on the top node but the motor) and the motor's PI torque. The P part is
 /// taken implicitly (ω at the step end), so any gain is stable with the explicit scheme;
-/// at the torque limit the integral stops (anti-windup). Returns the new state.
+/// at the torque limit the integral stops (anti-windup). With a set-point filter the loop
+/// follows the set point through it (exact over the step for a set point held over it).
+/// Returns the new state.
 pub fn top_drive_step(
     config: &RotationConfig,
     state: &TopDriveState,
@@ -107,6 +136,13 @@ pub fn top_drive_step(
 ) -> TopDriveState {
     let inertia = config.top_drive_inertia + node_inertia;
     let limit = config.top_drive_torque_limit;
+    let raw = set_point;
+    let set_point = if config.set_point_filter_time > 0.0 {
+        let keep = (-dt / config.set_point_filter_time).exp();
+        set_point + (state.filtered_set_point - set_point) * keep
+    } else {
+        set_point
+    };
     let integral = state.error_integral + (set_point - state.speed) * dt;
     let (p, i) = (config.speed_loop_p_gain, config.speed_loop_i_gain);
     // (J + P dt) ω' = J ω + dt (P ω_set + I x + load)
@@ -121,11 +157,109 @@ pub fn top_drive_step(
         (speed, torque, state.error_integral)
     };
     TopDriveState {
-        set_point,
+        set_point: raw,
+        filtered_set_point: set_point,
         speed,
         acceleration: (speed - state.speed) / dt,
         error_integral: integral,
         motor_torque: torque,
+    }
+}
+
+/// Bins a [`BitSpeedWindow`] cuts its window into: the extremes are exact over whole
+/// bins, the window's start is resolved to a thousandth of its length.
+const WINDOW_BINS: f64 = 1000.0;
+
+/// The bit's rotary speed over one stretch of time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct SpeedBin {
+    /// Time covered [s].
+    duration: f64,
+    /// ∫ ω dt [rad].
+    angle: f64,
+    /// Time the bit stood still [s].
+    still: f64,
+    /// Smallest and largest speed [rad/s].
+    min: f64,
+    max: f64,
+}
+
+impl SpeedBin {
+    const EMPTY: SpeedBin = SpeedBin {
+        duration: 0.0,
+        angle: 0.0,
+        still: 0.0,
+        min: f64::INFINITY,
+        max: f64::NEG_INFINITY,
+    };
+}
+
+/// The bit's rotary speed over the last `severity_window` seconds, for the stick-slip
+/// severity drilling logs report: (ω_max − ω_min) / (2 ω_mean) of the bit over the
+/// window (above 1: full stick-slip), and the share of the window the bit stood still.
+/// Fed every internal step, so it does not depend on the communication step.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BitSpeedWindow {
+    bins: VecDeque<SpeedBin>,
+    current: SpeedBin,
+}
+
+impl Default for BitSpeedWindow {
+    fn default() -> Self {
+        BitSpeedWindow {
+            bins: VecDeque::new(),
+            current: SpeedBin::EMPTY,
+        }
+    }
+}
+
+impl BitSpeedWindow {
+    /// Takes the bit speed `speed` [rad/s] held over `dt` [s], `still` when the bit stood
+    /// still over it, in a window of `window` [s].
+    pub fn add(&mut self, speed: f64, still: bool, dt: f64, window: f64) {
+        let c = &mut self.current;
+        c.duration += dt;
+        c.angle += speed * dt;
+        if still {
+            c.still += dt;
+        }
+        c.min = c.min.min(speed);
+        c.max = c.max.max(speed);
+        if c.duration >= window / WINDOW_BINS {
+            self.bins.push_back(std::mem::replace(c, SpeedBin::EMPTY));
+            let mut total: f64 = self.bins.iter().map(|b| b.duration).sum();
+            while let Some(front) = self.bins.front() {
+                if total - front.duration < window {
+                    break;
+                }
+                total -= front.duration;
+                self.bins.pop_front();
+            }
+        }
+    }
+
+    /// (stick-slip severity (ω_max − ω_min) / (2 |ω_mean|), share of the time the bit
+    /// stood still) over the window seen so far; (0, 0) before any time passed, a
+    /// severity of 0 when the bit did not turn on average.
+    pub fn severity(&self) -> (f64, f64) {
+        let all = self.bins.iter().chain([&self.current]);
+        let b = all.fold(SpeedBin::EMPTY, |a, b| SpeedBin {
+            duration: a.duration + b.duration,
+            angle: a.angle + b.angle,
+            still: a.still + b.still,
+            min: a.min.min(b.min),
+            max: a.max.max(b.max),
+        });
+        if b.duration <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let mean = (b.angle / b.duration).abs();
+        let severity = if mean > 0.0 {
+            (b.max - b.min) / (2.0 * mean)
+        } else {
+            0.0
+        };
+        (severity, b.still / b.duration)
     }
 }
 
@@ -153,5 +287,43 @@ mod tests {
             stalled.speed < 0.0,
             "the load beyond the limit turns it back"
         );
+    }
+
+    // Compared with: the exact discrete first-order filter, x_k = x_∞ + (x_0 − x_∞) e^(−t/T).
+    #[test]
+    fn set_point_filter_is_first_order() {
+        let config = RotationConfig {
+            set_point_filter_time: 1.0,
+            top_drive_model: TopDriveModel::SpeedControlled,
+            ..RotationConfig::default()
+        };
+        let mut state = TopDriveState::default();
+        for _ in 0..1000 {
+            state = top_drive_step(&config, &state, 4.0, 10.0, 0.0, 1e-3);
+        }
+        let expected = 4.0 * (1.0 - (-1.0f64).exp());
+        assert!((state.filtered_set_point - expected).abs() < 1e-12);
+        assert_eq!(state.set_point, 4.0);
+    }
+
+    // Compared with: a hand count. A bit turning at 0 for 4 s and at 10 rad/s for 6 s in a
+    // 10 s window: mean 6, severity (10 − 0) / 12, still 40 % (to the window's resolution,
+    // a thousandth of it); after 10 s more at 10 rad/s the window holds only that:
+    // severity 0, never still.
+    #[test]
+    fn severity_window_counts_extremes_mean_and_stick_time() {
+        let mut w = BitSpeedWindow::default();
+        let dt = 1e-3;
+        for k in 0..10_000 {
+            let speed = if k < 4000 { 0.0 } else { 10.0 };
+            w.add(speed, speed == 0.0, dt, 10.0);
+        }
+        let (severity, still) = w.severity();
+        assert!((severity - 10.0 / 12.0).abs() < 2e-3, "{severity}");
+        assert!((still - 0.4).abs() < 2e-3, "{still}");
+        for _ in 0..10_000 {
+            w.add(10.0, false, dt, 10.0);
+        }
+        assert_eq!(w.severity(), (0.0, 0.0));
     }
 }

@@ -20,13 +20,16 @@ use serde::{Deserialize, Serialize};
 use crate::bit::{BitConfig, BitModel};
 use crate::error::{Error, Result};
 use crate::friction::{
-    FrictionConfig, FrictionModel, NodeFriction, combined_karnopp, in_contact, karnopp_friction,
+    Breakaway, FrictionConfig, FrictionModel, NodeFriction, combined_karnopp, in_contact,
+    karnopp_friction,
 };
 use crate::integrity::{Buckling, NodeLimits, node_limits};
 use crate::kernel::{self, Kernel, Scratch};
 use crate::mesh::Mesh;
 use crate::models::{rigid_string_forces, rigid_string_forces_with, rigid_string_torques};
-use crate::rotation::{RotationConfig, TopDriveModel, TopDriveState, top_drive_step};
+use crate::rotation::{
+    BitSpeedWindow, RotationConfig, TopDriveModel, TopDriveState, top_drive_step,
+};
 
 /// Fraction of the CFL limit the internal time step never exceeds.
 pub const CFL_SAFETY: f64 = 0.9;
@@ -147,6 +150,9 @@ pub struct State {
     pub hole_bottom: f64,
     /// Rate of penetration of the drilling law [m/s] (`on_bottom`).
     pub rop: f64,
+    /// The bit's rotary speed over the last `severity_window` seconds.
+    #[serde(default)]
+    pub bit_window: BitSpeedWindow,
 }
 
 /// Scalar results at the current time.
@@ -197,6 +203,11 @@ pub struct Outputs {
     pub torque_on_bit: f64,
     /// Largest torque along the string [N·m].
     pub max_torque: f64,
+    /// Stick-slip severity of the bit over the last `severity_window` seconds,
+    /// (ω_max − ω_min) / (2 ω_mean) (above 1: full stick-slip; 0 when it does not turn) [1].
+    pub stick_slip_severity: f64,
+    /// Share of the last `severity_window` seconds the bit stood still [1].
+    pub bit_stick_fraction: f64,
     /// WOB at the bit [N]: the input (`prescribed`) or the contact law's (`on_bottom`).
     pub wob_downhole: f64,
     /// Rate of penetration [m/s] (0 with a prescribed WOB).
@@ -255,7 +266,8 @@ pub struct Simulation {
     friction: FrictionConfig,
     rotation: RotationConfig,
     bit: BitConfig,
-    /// Torsional damping of each node, c × its length share [N·m·s/rad].
+    /// Torsional damping of each node: c × its length share, k_t × its inertia and the
+    /// mud's Couette drag [N·m·s/rad].
     node_torsional_drag: Vec<f64>,
     dt_max: f64,
     initial_displacement: Vec<f64>,
@@ -331,6 +343,8 @@ impl Simulation {
                 let above = if i > 0 { mesh.seg_length[i - 1] } else { 0.0 };
                 let below = if i < n { mesh.seg_length[i] } else { 0.0 };
                 0.5 * rotation.torsional_damping * (above + below)
+                    + rotation.torsional_damping_rate * mesh.node_inertia[i]
+                    + mesh.node_mud_torsional_drag[i]
             })
             .collect();
         let hole_bottom = displacement[n] + bit.bottom_offset;
@@ -359,6 +373,7 @@ impl Simulation {
                 torque_on_bit: 0.0,
                 hole_bottom,
                 rop: 0.0,
+                bit_window: BitSpeedWindow::default(),
             },
             forces,
             torques: vec![0.0; n],
@@ -563,7 +578,10 @@ impl Simulation {
         match self.friction.model {
             FrictionModel::Static | FrictionModel::Rigid => {
                 self.state.wob = wob_at(h);
-                self.state.angle[0] += 0.5 * (speed_at(0.0) + speed_at(h)) * h;
+                let speed = 0.5 * (speed_at(0.0) + speed_at(h));
+                self.state.angle[0] += speed * h;
+                let window = self.rotation.severity_window;
+                self.state.bit_window.add(speed, speed == 0.0, h, window);
             }
             FrictionModel::ElasticConstant | FrictionModel::ElasticKarnopp => {
                 let karnopp = self.friction.model == FrictionModel::ElasticKarnopp;
@@ -609,6 +627,9 @@ impl Simulation {
                     } else {
                         self.sweep::<false, false>(dt, hook, bit_force, Turn::default());
                     }
+                    let bit_speed_now = self.state.rotary_speed[self.mesh.segments()];
+                    let window = self.rotation.severity_window;
+                    (self.state.bit_window).add(bit_speed_now, bit_speed_now == 0.0, dt, window);
                     if on_bottom {
                         // The bottom deepens at the drilling law's ROP (explicit, as the
                         // contact force).
@@ -684,6 +705,7 @@ impl Simulation {
             friction_moment: &mut s.friction_moment,
             torques: &mut self.torques,
             damping: &self.node_torsional_drag,
+            retardation: self.rotation.internal_damping,
             torque_on_bit: turn.torque_on_bit,
         });
         let step = kernel::Step {
@@ -691,6 +713,7 @@ impl Simulation {
             hook,
             bit_force,
             band: self.friction.karnopp_velocity,
+            static_in_band: self.friction.breakaway == Breakaway::StaticInBand,
         };
         kernel::karnopp_step(
             self.kernel,
@@ -722,6 +745,8 @@ impl Simulation {
         let n = m.segments();
         let direction = s.hook.friction_direction;
         let band = self.friction.karnopp_velocity;
+        let static_in_band = self.friction.breakaway == Breakaway::StaticInBand;
+        let eta = self.rotation.internal_damping;
         let u = &mut s.displacement;
         let v = &mut s.velocity;
         let (theta, omega) = (&mut s.angle, &mut s.rotary_speed);
@@ -740,7 +765,8 @@ impl Simulation {
         // Torque of the segment above the current node.
         let mut t_up = 0.0;
         if ROTATION {
-            t_up = m.seg_torsional_stiffness[0] * (theta[0] - theta[1]);
+            t_up = m.seg_torsional_stiffness[0]
+                * ((theta[0] - theta[1]) + eta * (omega[0] - omega[1]));
             self.torques[0] = t_up;
         }
         // The top node turns after the others: it needs nothing of theirs.
@@ -761,7 +787,9 @@ impl Simulation {
             let dt_over_mass = dt / m.node_mass[i];
             if ROTATION {
                 let t_down = if i < n {
-                    let t = m.seg_torsional_stiffness[i] * (theta[i] - theta[i + 1]);
+                    // Node i is not updated yet: old angles and speeds, as the kernel.
+                    let t = m.seg_torsional_stiffness[i]
+                        * ((theta[i] - theta[i + 1]) + eta * (omega[i] - omega[i + 1]));
                     self.torques[i] = t;
                     t
                 } else {
@@ -777,7 +805,8 @@ impl Simulation {
                         (dt_over_mass, dt * m.node_tangential_mobility[i]),
                         breakaway,
                         sliding,
-                        band,
+                        m.node_turning_band[i],
+                        static_in_band,
                     );
                     (out.axial, out.tangential, out.state)
                 } else {
@@ -969,9 +998,11 @@ impl Simulation {
                 )
                 .0;
                 if rotating {
-                    let theta = &s.angle;
+                    let (theta, omega) = (&s.angle, &s.rotary_speed);
+                    let eta = self.rotation.internal_damping;
                     for i in 0..n {
-                        self.torques[i] = m.seg_torsional_stiffness[i] * (theta[i] - theta[i + 1]);
+                        self.torques[i] = m.seg_torsional_stiffness[i]
+                            * ((theta[i] - theta[i + 1]) + eta * (omega[i] - omega[i + 1]));
                     }
                     self.surface_torque = match self.rotation.top_drive_model {
                         TopDriveModel::Kinematic => {
@@ -1008,6 +1039,7 @@ impl Simulation {
                 (lo.min(f), hi.max(f))
             });
         let bit_displacement = s.displacement[n] - self.initial_displacement[n];
+        let severity = s.bit_window.severity();
         let hydraulics = self.mesh.hydraulics;
         let kinematic = self.rotation.top_drive_model == TopDriveModel::Kinematic
             || matches!(
@@ -1048,6 +1080,8 @@ impl Simulation {
                 .torques
                 .iter()
                 .fold(self.surface_torque.max(s.torque_on_bit), |a, &b| a.max(b)),
+            stick_slip_severity: severity.0,
+            bit_stick_fraction: severity.1,
             wob_downhole: s.wob,
             rop: s.rop,
             hole_depth: match self.bit.bit_model {

@@ -97,16 +97,19 @@ fn branch_free_combined_update_equals_the_combined_law() {
     let mut rng = fastrand::Rng::with_seed(6);
     let band = 1e-4;
     let check = |w: (f64, f64), r: (f64, f64), mobility: (f64, f64), n: f64| {
-        let law = combined_karnopp(w, r, mobility, 0.25 * n, 0.2 * n, band);
-        let (_, axial, tangential, state) =
-            combined_update(w, r, mobility, 0.25 * n, 0.2 * n, band);
-        assert_eq!(law.axial.to_bits(), axial.to_bits(), "w {w:?} r {r:?}");
-        assert_eq!(
-            law.tangential.to_bits(),
-            tangential.to_bits(),
-            "w {w:?} r {r:?}"
-        );
-        assert_eq!(law.state, state, "w {w:?} r {r:?}");
+        for static_in_band in [false, true] {
+            let (stick, slide) = (0.25 * n, 0.2 * n);
+            let law = combined_karnopp(w, r, mobility, stick, slide, band, static_in_band);
+            let (_, axial, tangential, state) =
+                combined_update(w, r, mobility, stick, slide, band, static_in_band);
+            assert_eq!(law.axial.to_bits(), axial.to_bits(), "w {w:?} r {r:?}");
+            assert_eq!(
+                law.tangential.to_bits(),
+                tangential.to_bits(),
+                "w {w:?} r {r:?}"
+            );
+            assert_eq!(law.state, state, "w {w:?} r {r:?}");
+        }
     };
     let mut signed = |scale: f64| (rng.f64() * 2.0 - 1.0) * 10f64.powf(rng.f64() * scale - scale);
     for k in 0..300_000 {
@@ -237,6 +240,7 @@ impl TurningState {
             friction_moment: &mut self.friction_moment,
             torques: &mut self.torques,
             damping: &damping,
+            retardation: 0.0,
             torque_on_bit: 500.0,
         };
         let step = Step {
@@ -244,6 +248,7 @@ impl TurningState {
             hook: 0.0,
             bit_force: -1e4,
             band: 1e-4,
+            static_in_band: false,
         };
         karnopp_step(kernel, mesh, scratch, nodes, Some(torsion), step);
     }

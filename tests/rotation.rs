@@ -38,11 +38,13 @@ fn frictionless_contact_integral(c: &ModelConfig) -> f64 {
 }
 
 /// The analytic soft-string surface torque of `c` turning steadily at `omega` off bottom in
-/// the paper's planar well (SPEC §6): μ_d r_c ∫ N ds + c ω L [N·m].
+/// the paper's planar well (SPEC §6): μ_d r_c ∫ N ds + c ω L, c the torsional damping
+/// and the mud's Couette drag [N·m].
 fn analytic_torque(c: &ModelConfig, omega: f64) -> f64 {
     let pipe = &c.string.sections[0];
+    let mud = c.fluid.couette_damping(pipe.od).1;
     c.friction.mu_dynamic * pipe.contact_radius() * frictionless_contact_integral(c)
-        + c.rotation.torsional_damping * omega * c.well.total_depth
+        + (c.rotation.torsional_damping + mud) * omega * c.well.total_depth
 }
 
 /// `c` off bottom turned up to `omega` over 5 s, held to 40 s: the means over the last 20 s
@@ -245,8 +247,10 @@ fn start_up_torque_peaks_when_the_break_off_front_reaches_the_bit() {
 }
 
 // Compared with: the first-stage (axial-only) sweep. The torsional path with nothing
-// turning must give the same numbers bit for bit (the combined friction law reduces
-// exactly to Eq. 7).
+// turning must give the same hook loads: its combined law is Eq. 7 for a node at rest and
+// for a node sliding on, and differs only in the stick test of a node moving inside the
+// band, which also asks whether friction can stop the node's momentum within the step
+// (docs/rotation.md; 1.5e-4 of the hook load at most on this trip).
 #[test]
 fn torsional_path_without_turning_reproduces_axial_results() {
     let c = ModelConfig::default();
@@ -273,12 +277,17 @@ fn torsional_path_without_turning_reproduces_axial_results() {
         hook,
         |_| 0.0,
         |s| {
-            assert_eq!(s.outputs().hook_load, loads[k], "step {k}");
+            let (got, axial) = (s.outputs().hook_load, loads[k]);
+            assert!(
+                (got - axial).abs() < 5e-4 * axial,
+                "step {k}: {got} N vs {axial} N"
+            );
             assert_eq!(s.outputs().surface_torque, 0.0);
             k += 1;
         },
     );
-    assert_eq!(axial.state().displacement, both.state().displacement);
+    let bits = [axial.state(), both.state()].map(|s| *s.displacement.last().unwrap());
+    assert!((bits[0] - bits[1]).abs() < 1e-3, "bit at {bits:?} m");
 }
 
 // Compared with: the same analytic soft-string torque, reached through the speed loop:
@@ -323,7 +332,8 @@ fn rigid_model_turns_as_one_body() {
         |s| {
             let o = s.outputs();
             if o.time > 0.5 {
-                let expected = friction + inertia * alpha;
+                let mud: f64 = mesh.node_mud_torsional_drag.iter().sum();
+                let expected = friction + inertia * alpha + mud * o.top_drive_speed;
                 assert!(
                     (o.surface_torque - expected).abs() < 1e-6 * expected,
                     "{} vs {expected}",

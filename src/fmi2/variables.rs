@@ -275,6 +275,20 @@ pub static REALS: &[Variable<f64>] = &[
         max_torque
     ),
     real_output!(
+        "stick_slip_severity",
+        36,
+        "1",
+        "Stick-slip severity of the bit over the last severity_window seconds, (max - min) / (2 mean) of bit_rotary_speed as drilling logs report it: above 1 the bit stops (full stick-slip); 0 while it does not turn",
+        stick_slip_severity
+    ),
+    real_output!(
+        "bit_stick_fraction",
+        37,
+        "1",
+        "Share of the last severity_window seconds the bit stood still",
+        bit_stick_fraction
+    ),
+    real_output!(
         "buckling_margin_min",
         40,
         "N",
@@ -353,6 +367,14 @@ pub static REALS: &[Variable<f64>] = &[
         "Karnopp velocity band: |v| below it counts as at rest; above 0.01 m/s, the slowest real motion (ROP 36 m/h), runs with a warning (slow sliding then counts as sticking, as in the wide stick bands of torsional stick-slip studies); at most 1 m/s, a trip's speed",
         Range::new(1e-8, 1.0).suspicious_above(1e-2, WIDE_KARNOPP_BAND),
         |v| v.config.friction.karnopp_velocity
+    ),
+    real_param!(
+        "karnopp_angular_velocity",
+        108,
+        "rad/s",
+        "Band on the angular speed while the string turns (Aarsnes & Shor's omega_c, 1.5 rad/s in their cases): a node counts as at rest when its slip speed is below this times its contact radius; 0 (default) = karnopp_velocity; at most 10 rad/s (95 rpm)",
+        Range::new(0.0, 10.0),
+        |v| v.config.friction.karnopp_angular_velocity
     ),
     real_param!(
         "shoe_depth",
@@ -592,6 +614,14 @@ pub static REALS: &[Variable<f64>] = &[
         |v| v.config.fluid.pipe_drag_coefficient
     ),
     real_param!(
+        "mud_damping_scale",
+        138,
+        "1",
+        "Scale of the laminar Couette drag of the mud (plastic viscosity) on the moving and turning pipe, on with the fluid: 1 = the formula (2 pi PV / ln(r_h/r_p) axially, 4 pi PV r_p2 r_h2 / (r_h2 - r_p2) in rotation; 0.24 N.s/m2 and 1.6e-3 N.m.s/rad per m for 5-in pipe in an 8.5-in hole at 20 cP), 0 = none; at most 1000",
+        Range::new(0.0, 1000.0),
+        |v| v.config.fluid.mud_damping_scale
+    ),
+    real_param!(
         "bit_nozzle_area",
         137,
         "m2",
@@ -638,6 +668,38 @@ pub static REALS: &[Variable<f64>] = &[
         "Viscous moment of the mud on the turning pipe per metre of string and rad/s (0 = none): laminar Couette flow of a 20 cP mud between 5-in pipe and an 8.5-in hole gives 1.6e-3; at most 100, and torsional_damping x max_time_step must stay below the pipe's polar inertia per length (0.093 kg.m2/m for 5-in pipe), or one step would reverse a rotation",
         Range::new(0.0, 100.0),
         |v| v.config.rotation.torsional_damping
+    ),
+    real_param!(
+        "torsional_damping_rate",
+        157,
+        "1/s",
+        "Viscous damping of the rotation in proportion to the pipe's polar inertia: moment -k_t rho J omega per length (Aarsnes & Shor's k_t as a rate; their code's well B applies 0.083/s); 0 = none; at most 100/s, and its product with max_time_step must stay below 1",
+        Range::new(0.0, 100.0),
+        |v| v.config.rotation.torsional_damping_rate
+    ),
+    real_param!(
+        "severity_window",
+        158,
+        "s",
+        "Moving window of stick_slip_severity and bit_stick_fraction (drilling logs use 5-30 s, a few stick-slip periods); from 0.01 s to 600 s",
+        Range::new(0.01, 600.0),
+        |v| v.config.rotation.severity_window
+    ),
+    real_param!(
+        "internal_damping",
+        155,
+        "s",
+        "Retardation time eta of the torsional strain rate (Kelvin-Voigt): torque G J (dtheta/ds + eta domega/ds); it damps a torsional wave of angular frequency W by the ratio eta W / 2, so the mesh's shortest waves most (see docs/rotation.md); 0 = none; at most 1e-2 s",
+        Range::new(0.0, 1e-2),
+        |v| v.config.rotation.internal_damping
+    ),
+    real_param!(
+        "set_point_filter_time",
+        156,
+        "s",
+        "Time constant of a first-order filter on the speed loop's set point (speed_controlled; Aarsnes & Shor 2018 use 1 s); 0 = none; at most 100 s",
+        Range::new(0.0, 100.0),
+        |v| v.config.rotation.set_point_filter_time
     ),
     real_param!(
         "bottom_offset",

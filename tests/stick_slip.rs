@@ -1,0 +1,227 @@
+//! Torsional stick-slip (SPEC §10, issue 20): the cycle converges with the mesh and the
+//! time step, and matches the authors' own code on their well B like for like; their
+//! well A has their first torsional mode; the severity outputs read the cycle. Each test
+//! says what it compares with.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use dynamic_torque_drag::Outputs;
+use dynamic_torque_drag::scenario::ScenarioFile;
+
+/// rpm per rad/s.
+const RPM: f64 = 30.0 / std::f64::consts::PI;
+
+fn scenario(name: &str) -> ScenarioFile {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("scenarios/rotation/{name}.toml"));
+    ScenarioFile::load(&path).expect("scenario loads")
+}
+
+/// The stick-slip cycle from a time on: motor torque extremes [N·m], bit speed extremes
+/// [rad/s], mean slip-to-slip period [s] (a slip: the bit above 20 rpm after it stood below
+/// 0.5 rpm), the share of the time the bit stood still, and the means over the whole
+/// cycles (slip to slip) of each cycle's largest and smallest torque and largest bit speed
+/// (the cycles alternate by a few per cent, theirs as ours: the extremes over a run pick
+/// one of them, the means over cycles do not).
+#[derive(Debug, Clone, Copy)]
+struct Cycle {
+    torque_max: f64,
+    torque_min: f64,
+    bit_max: f64,
+    bit_min: f64,
+    period: f64,
+    still: f64,
+    cycle_torque_max: f64,
+    cycle_torque_min: f64,
+    cycle_bit_max: f64,
+}
+
+impl Cycle {
+    /// From samples (time, motor torque, bit speed) after `from` seconds.
+    fn of(samples: impl Iterator<Item = (f64, f64, f64)>, from: f64) -> Cycle {
+        let samples: Vec<_> = samples.filter(|s| s.0 >= from).collect();
+        let (mut slips, mut stuck) = (Vec::new(), false);
+        for &(t, _, bit) in &samples {
+            if (bit * RPM).abs() < 0.5 {
+                stuck = true;
+            } else if stuck && bit * RPM > 20.0 {
+                slips.push(t);
+                stuck = false;
+            }
+        }
+        let extremes = |from: f64, to: f64| {
+            let inside = samples.iter().filter(|s| s.0 >= from && s.0 < to);
+            inside.fold(
+                [
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                ],
+                |e, s| [e[0].max(s.1), e[1].min(s.1), e[2].max(s.2), e[3].min(s.2)],
+            )
+        };
+        let all = extremes(f64::NEG_INFINITY, f64::INFINITY);
+        let cycles: Vec<_> = slips.windows(2).map(|w| extremes(w[0], w[1])).collect();
+        let mean = |k: usize| cycles.iter().map(|e| e[k]).sum::<f64>() / cycles.len() as f64;
+        let still = samples.iter().filter(|s| s.2 == 0.0).count();
+        Cycle {
+            torque_max: all[0],
+            torque_min: all[1],
+            bit_max: all[2],
+            bit_min: all[3],
+            period: (slips[slips.len() - 1] - slips[0]) / (slips.len() - 1) as f64,
+            still: still as f64 / samples.len() as f64,
+            cycle_torque_max: mean(0),
+            cycle_torque_min: mean(1),
+            cycle_bit_max: mean(2),
+        }
+    }
+
+    /// Of our run.
+    fn ours(series: &[Outputs], from: f64) -> Cycle {
+        Cycle::of(
+            series
+                .iter()
+                .map(|o| (o.time, o.top_drive_torque, o.bit_rotary_speed)),
+            from,
+        )
+    }
+
+    /// The largest relative change of the cycles' torque extremes and largest bit speed
+    /// and of the period from `self` to `other`.
+    fn change(&self, other: &Cycle) -> f64 {
+        [
+            (self.cycle_torque_max, other.cycle_torque_max),
+            (self.cycle_torque_min, other.cycle_torque_min),
+            (self.cycle_bit_max, other.cycle_bit_max),
+            (self.period, other.period),
+        ]
+        .iter()
+        .map(|(a, b)| ((a - b) / a).abs())
+        .fold(0.0, f64::max)
+    }
+}
+
+/// The authors' code on well B (docs/data/aarsnes_shor_well_b.csv, made by
+/// scripts/aarsnes_shor_reference.sh): (time, motor torque, bit speed).
+fn theirs() -> Vec<(f64, f64, f64)> {
+    let path: PathBuf = [
+        env!("CARGO_MANIFEST_DIR"),
+        "docs/data/aarsnes_shor_well_b.csv",
+    ]
+    .iter()
+    .collect();
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_path(path)
+        .unwrap();
+    reader
+        .deserialize::<(f64, f64, f64, f64, f64)>()
+        .map(|r| {
+            let (t, motor, _, bit, _) = r.unwrap();
+            (t, motor, bit)
+        })
+        .collect()
+}
+
+// Compared with: itself on finer grids. The stick-slip cycle of well B with the authors'
+// friction law (their settings) moves by less than 3 % from Δs = 9 m to 4.5 m and from
+// Δt = 2e-4 s to 1e-4 s: the cycles' torque extremes and largest bit speed, the period
+// (over the four whole cycles from 10 s to 60 s; docs/rotation.md has the table, 2.25 m
+// included, and what it was before the fix).
+#[test]
+fn stick_slip_cycle_converges_with_segment_length_and_time_step() {
+    let run = |ds: f64, dt: f64| {
+        let mut file = scenario("aarsnes_shor_well_b");
+        file.scenario.model.numerics.segment_length = ds;
+        file.scenario.model.numerics.max_time_step = dt;
+        Cycle::ours(&file.run(|_| {}).unwrap().0, 10.0)
+    };
+    let coarse = run(9.0, 2e-4);
+    assert!(coarse.still > 0.2, "it sticks and slips: {coarse:?}");
+    for (ds, dt) in [(4.5, 2e-4), (9.0, 1e-4)] {
+        let fine = run(ds, dt);
+        let change = coarse.change(&fine);
+        assert!(
+            change < 0.03,
+            "Δs {ds} m, Δt {dt} s: {:.1} % from {coarse:?} to {fine:?}",
+            100.0 * change
+        );
+    }
+}
+
+// Compared with: the authors' own code on their well B (Aarsnes & Shor 2018, their MIT code
+// run with GNU Octave, docs/data/README.md). With their settings our motor torque extremes
+// and largest bit speed are within 5 % of theirs and the period within 3 %; the bit never
+// turns backwards faster than 3 rpm; the severity outputs read a full stick-slip.
+#[test]
+fn well_b_matches_the_authors_code_like_for_like() {
+    let file = scenario("aarsnes_shor_well_b");
+    let series = file.run(|_| {}).unwrap().0;
+    let ours = Cycle::ours(&series, 10.0);
+    let theirs = Cycle::of(theirs().into_iter(), 10.0);
+    for (what, a, b) in [
+        ("motor torque max", ours.torque_max, theirs.torque_max),
+        ("motor torque min", ours.torque_min, theirs.torque_min),
+        ("bit speed max", ours.bit_max, theirs.bit_max),
+    ] {
+        assert!(
+            ((a - b) / b).abs() < 0.05,
+            "{what}: ours {a}, theirs {b}\n{ours:?}\n{theirs:?}"
+        );
+    }
+    assert!(
+        ((ours.period - theirs.period) / theirs.period).abs() < 0.03,
+        "period {} s vs {} s",
+        ours.period,
+        theirs.period
+    );
+    assert!(
+        ours.bit_min * RPM > -3.0,
+        "bit at {} rpm",
+        ours.bit_min * RPM
+    );
+    let last = series.last().unwrap();
+    assert!(
+        last.stick_slip_severity > 1.0 && last.bit_stick_fraction > 0.1,
+        "severity {} stick fraction {}",
+        last.stick_slip_severity,
+        last.bit_stick_fraction
+    );
+}
+
+// Compared with: Aarsnes & Shor's Fig. 8, the first torsional mode of their well A at
+// 0.22 Hz (4.5 s), and the fixed-free frequency equation of their pipe over their BHA
+// (0.2209 Hz, docs/rotation.md). The frictionless string, its top held at a constant speed
+// after a short ramp, swings about it at its first mode.
+#[test]
+fn well_a_first_torsional_mode_is_their_0_22_hz() {
+    let mut file = scenario("aarsnes_shor_well_a");
+    let model = &mut file.scenario.model;
+    model.friction.mu_static = 0.0;
+    model.friction.mu_dynamic = 0.0;
+    model.rotation.torsional_damping_rate = 0.0;
+    model.rotation.top_drive_model = dynamic_torque_drag::rotation::TopDriveModel::Kinematic;
+    let mut sim = file.scenario.model.build(&file.base, 0.0).unwrap();
+    let omega = 2.0;
+    let mut period = common::Period::new(5.0, 0.01);
+    common::run_turning(
+        &mut sim,
+        40.0,
+        0.01,
+        |_| 0.0,
+        |t| omega * (t / 0.5).min(1.0),
+        |s| {
+            let o = s.outputs();
+            period.sample(o.time, o.bit_rotary_speed - omega);
+        },
+    );
+    let frequency = 1.0 / period.measured();
+    assert!(
+        (frequency - 0.22).abs() < 0.03 * 0.22,
+        "first mode {frequency} Hz"
+    );
+}
