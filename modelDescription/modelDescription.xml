@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{8878be05-2fb4-84d7-b043-84bf422ac9ad}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{ea219d57-7ef2-843c-86e9-db13ee39b9a0}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
