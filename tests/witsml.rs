@@ -273,3 +273,30 @@ fn bad_trajectories_are_refused_naming_file_line_station_and_field() {
         );
     }
 }
+
+#[test]
+fn dtd_survey_checks_a_trajectory_and_refuses_what_is_not_one() {
+    let run = |path: &Path| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_dtd"))
+            .arg("survey")
+            .arg(path)
+            .output()
+            .unwrap()
+    };
+    let out = run(&volve().join("F-9/trajectory.xml"));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    assert!(
+        text.contains("25 stations to 1206 m MD")
+            && text.contains("against the file's positions at 25 stations"),
+        "{text}"
+    );
+    let csv = write("csv", "md,inc,az\n0,0,0\n100,1,0\n");
+    let out = run(&csv);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(
+        err.contains("trajectory.xml") && err.contains("not well-formed XML"),
+        "{err}"
+    );
+}

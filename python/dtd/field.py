@@ -44,10 +44,10 @@ def survey_checks(data):
 
 
 def halves(points):
-    """(upper, lower) depth ranges splitting the points in two equal halves."""
+    """(upper, lower) depth Spans splitting the points in two equal halves."""
     depths = sorted(p.bit_depth for p in points)
     middle = 0.5 * (depths[len(depths) // 2 - 1] + depths[len(depths) // 2])
-    return (0.0, middle), (middle, 10_000.0)
+    return calibrate.Span(0.0, middle), calibrate.Span(middle, depths[-1])
 
 
 def speed_test(points, document, out):

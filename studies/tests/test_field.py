@@ -11,7 +11,9 @@ import pytest
 
 from dtd import ROOT, field_data
 from dtd import scenario as scenario_file
-from dtd.studies import calibrate, measured, strokes
+from dtd.studies import calibrate, cli, measured, strokes
+from dtd.fmu import FmuError
+from dtd.studies.loads import StudyError
 from dtd.witsml import Log, WitsmlError, trajectory_depth
 
 
@@ -132,7 +134,7 @@ def test_the_chain_fits_the_upper_half_and_predicts_the_lower(tmp_path, cluster,
     points = measured.read(tmp_path / "measured.csv", case.well_depth(0.0))
     depths = sorted(p.bit_depth for p in points)
     middle = 0.5 * (depths[len(depths) // 2 - 1] + depths[len(depths) // 2])
-    upper, lower = (0.0, middle), (middle, 3510.0)
+    upper, lower = calibrate.Span(0.0, middle), calibrate.Span(middle, 3510.0)
     one = calibrate.run(cluster, model, case, points, tmp_path / "one", train=upper, predict=lower)
     assert one["converged"]
     # Every stroke is above the casing shoe (2630 m): the cased-hole factor is determined,
@@ -151,3 +153,37 @@ def test_the_chain_fits_the_upper_half_and_predicts_the_lower(tmp_path, cluster,
     assert both["standard_errors"]["mu_cased_pick_up"] == pytest.approx(se, rel=1e-3)
     written = json.loads((tmp_path / "both" / "calibration.json").read_text())
     assert set(written["fmu_parameters_by_direction"]) == {"pick_up", "slack_off"}
+
+
+def test_time_ranges_select_the_strokes_taken_then(tmp_path):
+    strokes.run(logs(), tmp_path)
+    points = measured.read(tmp_path / "measured.csv", 3510.0)
+    # The trip pulls out of the hole: the first two hours of strokes are the deepest.
+    early = cli.span("2016-10-04T17:00/2016-10-04T19:00")
+    chosen = calibrate.in_range(points, early)
+    assert 0 < len(chosen) < len(points) and min(p.bit_depth for p in chosen) > 2400
+    assert str(early) == "2016-10-04T17:00:00Z to 2016-10-04T19:00:00Z"
+    assert calibrate.in_range(points, cli.span("2400:2600")) == [p for p in points if p.bit_depth >= 2400]
+    # A measured file without times cannot be cut by time.
+    (tmp_path / "depths.csv").write_text("bit_depth,operation,hook_load\n2500,pick_up,9e5\n")
+    with pytest.raises(StudyError, match="line 2: a time range needs the measured file's `time` column"):
+        calibrate.in_range(measured.read(tmp_path / "depths.csv", 3510.0), early)
+    with pytest.raises(Exception, match="expected A:B in m MD"):
+        cli.span("2016-10-04")
+
+
+def test_the_fmu_takes_a_witsml_survey_and_refuses_a_bad_one(tmp_path, model):
+    good = (volve() / "F-4" / "trajectory.xml").read_text()
+    parameters = {"survey_file": str(volve() / "F-4" / "trajectory.xml"), "bit_depth": 2500.0,
+                  "friction_model": "static", "initial_friction": "none"}
+    # The FMU's default string (the paper's 5 in pipe, in mud) hung to 2500 m in F-4: the
+    # survey replaces the paper's horizontal well, in which 2500 m of string weigh less.
+    in_f4 = model.initial_hook_load(parameters)
+    in_paper_well = model.initial_hook_load({k: v for k, v in parameters.items() if k != "survey_file"})
+    assert 4e5 < in_f4 < 8e5 and in_f4 > in_paper_well + 1e5
+    # The tie-in's inclination in an unknown unit: refused through the FMI with
+    # the file, the station and the field in the log.
+    bad = tmp_path / "trajectory.xml"
+    bad.write_text(good.replace('<incl uom="rad">0</incl>', '<incl uom="furlong">0</incl>', 1))
+    with pytest.raises(FmuError, match=r"trajectory.xml:1: station 1 \(uid `5VIRG33_TIE_POINT`\), `incl`: unknown unit `furlong`"):
+        model.initial_hook_load({**parameters, "survey_file": str(bad)})

@@ -4,11 +4,13 @@ Jacobian at the fit. The parameters (a `Parameters`): the friction factors (one,
 cased and open hole when the scenario has a casing shoe), optionally one set per
 direction (pick-up, slack-off), a string-weight factor (the pipe's mass per metre, its
 displacement with it) and a tare correction (a constant added to every model hook load).
-A fit on the points of one depth range (`train`) predicts those of another (`predict`)."""
+A fit on the points of one depth or time range (`train`, a `Span`) predicts those of
+another (`predict`)."""
 
 import csv
 import json
 from dataclasses import dataclass
+from datetime import datetime, timezone
 
 import matplotlib
 
@@ -203,21 +205,45 @@ def errors(points, model):
     return everything
 
 
+@dataclass(frozen=True)
+class Span:
+    """A range of points, both ends included: bit depths [m MD] (`by` "depth") or the
+    points' times [s since 1970 UTC] (`by` "time")."""
+
+    lo: float
+    hi: float
+    by: str = "depth"
+
+    def contains(self, point):
+        """Whether `point` lies in the span (a time span needs the point's time)."""
+        if self.by == "depth":
+            return self.lo <= point.bit_depth <= self.hi
+        if point.time is None:
+            raise StudyError(f"measured line {point.line}: a time range needs the measured file's `time` column")
+        return self.lo <= point.time <= self.hi
+
+    def __str__(self):
+        if self.by == "depth":
+            return f"{self.lo:g}-{self.hi:g} m MD"
+        iso = [datetime.fromtimestamp(t, timezone.utc).isoformat(timespec="seconds") for t in (self.lo, self.hi)]
+        return " to ".join(t.replace("+00:00", "Z") for t in iso)
+
+
 def in_range(points, span):
-    """The points whose bit depth lies in `span` (lo, hi) [m MD], or all if None."""
-    return [p for p in points if span is None or span[0] <= p.bit_depth <= span[1]]
+    """The points in `span` (a Span), or all if None."""
+    return [p for p in points if span is None or span.contains(p)]
 
 
 def run(cluster, description, scenario, points, out, params=None, train=None, predict=None):
-    """Fits `params` (default: the friction factors) on the points in the depth range
-    `train` (default all), predicts those in `predict` (default: the points outside
+    """Fits `params` (default: the friction factors) on the points in the Span `train`
+    (default all), predicts those in the Span `predict` (default: the points outside
     `train`, if it is given), prints the report, writes calibration.json, residuals.csv and
     calibration.png into `out`; returns the JSON document."""
     params = params or parameters(description, scenario)
     fit_points = in_range(points, train)
     held_out = in_range(points, predict) if predict else ([p for p in points if p not in fit_points] if train else [])
     if len(fit_points) == 0:
-        raise StudyError(f"no measured point in the training range {train[0]:g}-{train[1]:g} m MD")
+        raise StudyError(f"no measured point in the training range {train}")
     names = params.names()
     residuals = Residuals(cluster, description, scenario, fit_points, params)
     lower, upper = params.bounds()
@@ -233,7 +259,7 @@ def run(cluster, description, scenario, points, out, params=None, train=None, pr
     document = {
         "scenario": str(scenario.path),
         "points": len(fit_points),
-        "train": list(train) if train else None,
+        "train": str(train) if train else None,
         "parameters": {n: float(v) for n, v in zip(names, x)},
         # null: the measurements do not determine the parameter (JSON has no infinity).
         "standard_errors": {n: float(e) if np.isfinite(e) else None for n, e in zip(names, se)},
@@ -241,7 +267,7 @@ def run(cluster, description, scenario, points, out, params=None, train=None, pr
         "residual_rms": float(np.sqrt(np.mean(r**2))),
         "residual_standard_deviation": float(np.sqrt(s2)),
         "fit_errors": errors(fit_points, model),
-        "predict": list(predict) if predict else None,
+        "predict": str(predict) if predict else None,
         "prediction_errors": errors(held_out, predicted) if held_out else None,
         "model_evaluations": residuals.evaluations,
         "converged": bool(fit.success),
@@ -305,8 +331,7 @@ def report(document):
         if label != "all":
             lines.append(_error_line(f"fit, {label}", e))
     if document["prediction_errors"]:
-        span = document["predict"]
-        where = f" {span[0]:g}-{span[1]:g} m MD" if span else ""
+        where = f" {document['predict']}" if document["predict"] else ""
         for label, e in document["prediction_errors"].items():
             lines.append(_error_line(f"prediction{where}, {label}", e))
     return "\n".join(lines)

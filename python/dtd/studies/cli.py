@@ -41,15 +41,23 @@ def positive(text):
     return value
 
 
-def depth_range(text):
-    """`A:B` [m MD] -> (A, B)."""
+def span(text):
+    """`A:B` [m MD] -> the points with bit depths in A..B; `T1/T2` (ISO 8601 times, UTC
+    unless they say) -> the points measured between T1 and T2."""
     try:
-        a, b = (float(x) for x in text.split(":"))
+        if "/" in text:
+            lo, hi = (measured.utc_seconds(t) for t in text.split("/"))
+            by = "time"
+        else:
+            lo, hi = (float(x) for x in text.split(":"))
+            by = "depth"
     except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: expected A:B in m MD, e.g. 2300:2600") from None
-    if not 0 <= a <= b:
-        raise argparse.ArgumentTypeError(f"{text!r}: needs 0 <= A <= B")
-    return a, b
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: expected A:B in m MD (e.g. 2300:2600) or T1/T2 in ISO 8601 (e.g. 2016-10-04T17:00/2016-10-04T20:00)"
+        ) from None
+    if not (0 <= lo <= hi if by == "depth" else lo <= hi):
+        raise argparse.ArgumentTypeError(f"{text!r}: the range must not end before it starts")
+    return calibrate.Span(lo, hi, by)
 
 
 def factor_list(text):
@@ -92,8 +100,8 @@ def parser():
     c.add_argument("--per-direction", action="store_true", help="separate friction factors for pick-up and slack-off")
     c.add_argument("--weight-factor", action="store_true", help="also fit a factor on the pipe's weight per metre")
     c.add_argument("--tare-correction", action="store_true", help="also fit a constant added to every hook load [N]")
-    c.add_argument("--train", type=depth_range, help="fit on the points with bit depths A:B [m MD] (default: all)")
-    c.add_argument("--predict", type=depth_range, help="predict the points in A:B [m MD] (default: those outside --train)")
+    c.add_argument("--train", type=span, help="fit on the points with bit depths A:B [m MD] or times T1/T2 (default: all)")
+    c.add_argument("--predict", type=span, help="predict the points in A:B or T1/T2 (default: those outside --train)")
 
     t = sub.add_parser("trip-envelope", parents=[common], help="largest trip speed per depth, in and out")
     t.add_argument("--depths", type=depth_grid, help="bit depths A:B:STEP [m MD] (default: the scenario's bit depth)")

@@ -1,10 +1,12 @@
 """Measured hook loads: a CSV with the columns `bit_depth` [m MD], `operation` (pick_up,
-slack_off, rotating) and `hook_load` [N], in any order, more columns ignored. Anything
-else is refused with the file, the line and the column."""
+slack_off, rotating) and `hook_load` [N], in any order, optionally `time` (ISO 8601, as
+`dtd-studies strokes` writes it), more columns ignored. Anything else is refused with the
+file, the line and the column."""
 
 import csv
 import math
 from dataclasses import dataclass
+from datetime import datetime, timezone
 from pathlib import Path
 
 from .loads import OPERATIONS
@@ -29,6 +31,7 @@ class Point:
     operation: str
     hook_load: float
     line: int
+    time: float | None = None  # s since 1970 UTC, where the file gives it
 
 
 def read(path, well_depth):
@@ -62,7 +65,8 @@ def read(path, well_depth):
             allowed = ", ".join(OPERATIONS)
             raise MeasuredFileError(path, line, "operation", f"{operation!r}: allowed are {allowed}")
         load = _number(path, line, "hook_load", row[index["hook_load"]])
-        points.append(Point(depth, operation, load, line))
+        time = _time(path, line, row[header.index("time")]) if "time" in header else None
+        points.append(Point(depth, operation, load, line, time))
     if not points:
         raise MeasuredFileError(path, 2, None, "no measured point")
     return points
@@ -76,3 +80,16 @@ def _number(path, line, column, cell):
     if not math.isfinite(value):
         raise MeasuredFileError(path, line, column, f"{cell.strip()!r} is not finite")
     return value
+
+
+def utc_seconds(text):
+    """An ISO 8601 time (UTC unless it says otherwise) as seconds since 1970 UTC."""
+    t = datetime.fromisoformat(text.strip())
+    return (t if t.tzinfo else t.replace(tzinfo=timezone.utc)).timestamp()
+
+
+def _time(path, line, cell):
+    try:
+        return utc_seconds(cell)
+    except ValueError:
+        raise MeasuredFileError(path, line, "time", f"{cell.strip()!r} is not an ISO 8601 time") from None
