@@ -187,3 +187,43 @@ def test_the_fmu_takes_a_witsml_survey_and_refuses_a_bad_one(tmp_path, model):
     bad.write_text(good.replace('<incl uom="rad">0</incl>', '<incl uom="furlong">0</incl>', 1))
     with pytest.raises(FmuError, match=r"trajectory.xml:1: station 1 \(uid `5VIRG33_TIE_POINT`\), `incl`: unknown unit `furlong`"):
         model.initial_hook_load({**parameters, "survey_file": str(bad)})
+
+
+def synthetic_curves(flow_during_pick_up=0.0):
+    """Ten minutes of a made-up rig: a pick-up (block 2 -> 14 m at 0.2 m/s, the bit
+    following), a slack-off back, the block up and down empty with the string in the
+    slips, then rotating at 60 rpm with the block still; hook loads 650 kN of travelling
+    equipment plus 900 (pick-up), 750 (slack-off), 820 (rotating) kN."""
+    def series(knots, values, step):
+        t = np.arange(0.0, 600.0 + step / 2, step)
+        return strokes.Series(t, np.interp(t, knots, values), "synthetic", 0)
+
+    block = series([0, 20, 80, 100, 160, 180, 240, 260, 320], [2, 2, 14, 14, 2, 2, 14, 14, 2], 5.0)
+    bit = series([0, 20, 80, 100, 160], [2000, 2000, 1988, 1988, 2000], 5.0)
+    t = np.arange(0.0, 601.0, 15.0)
+    load = np.select([(t > 25) & (t < 80), (t > 105) & (t < 160), (t > 180) & (t < 340), (t >= 360) & (t <= 440)],
+                     [1550e3, 1400e3, 650e3, 1470e3], 1480e3)
+    rpm = np.where((t >= 350) & (t <= 450), 2 * np.pi, 0.0)
+    flow = np.where((t > 20) & (t < 80), flow_during_pick_up, 0.0)
+    return {
+        "hook_load": strokes.Series(t, load, "synthetic", 0),
+        "block": block,
+        "bit_depth": bit,
+        "hole_depth": strokes.Series(t, np.full_like(t, 3000.0), "synthetic", 0),
+        "flow_in": strokes.Series(t, flow, "synthetic", 0),
+        "rotary_speed": strokes.Series(t, rpm, "synthetic", 0),
+    }
+
+
+def test_the_rules_find_pick_up_slack_off_and_rotating_and_the_tare():
+    found, (_, tare) = strokes.extract(synthetic_curves())
+    assert [s.operation for s in found] == ["pick_up", "slack_off", "rotating"]
+    assert np.median(tare) == 650e3
+    for stroke, net in zip(found, [900e3, 750e3, 820e3]):
+        assert stroke.hook_load == pytest.approx(net) and stroke.tare == 650e3
+    assert found[0].trip_speed == pytest.approx(0.2) and found[1].trip_speed == pytest.approx(0.2)
+    assert found[0].bit_depth < 2000 and found[2].bit_depth == 2000
+    # Pumps on during the pick-up: no pick-up any more (the pump-open force and the
+    # circulation are not the static model's).
+    found, _ = strokes.extract(synthetic_curves(flow_during_pick_up=0.02))
+    assert [s.operation for s in found] == ["slack_off", "rotating"]
