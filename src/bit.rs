@@ -33,8 +33,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::drillstring::INCH_M;
 use crate::error::{Error, Result, number, require_non_negative, require_positive};
+use model_kit::units::INCH_M;
 
 /// How the WOB arises.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]

@@ -125,7 +125,7 @@ impl ModelConfig {
     /// Checks every parameter against its valid range (the FMU's variable table holds them)
     /// and returns the warnings of legal but suspicious values.
     pub fn check_ranges(&self) -> Result<Vec<String>> {
-        crate::fmi2::variables::check_parameters(self)
+        crate::variables::check_parameters(self)
     }
 
     /// Discretises the well and string; relative file names resolve against `base`.

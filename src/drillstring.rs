@@ -12,13 +12,12 @@ use crate::limits::{
     MAX_SECTIONS, MIN_LINEAR_MASS_KG_M, MIN_PIPE_OD_M, MIN_SECTION_LENGTH_M, SHEAR_MODULUS_PA,
     YOUNG_MODULUS_PA, read_input_file,
 };
+use model_kit::units::INCH_M;
 
 /// Steel Young's modulus used by default [Pa].
 pub const STEEL_YOUNG_MODULUS_PA: f64 = 2.07e11;
 /// Steel Poisson ratio used by default [1].
 pub const STEEL_POISSON_RATIO: f64 = 0.3;
-/// One inch [m].
-pub const INCH_M: f64 = 0.0254;
 /// Density of steel used by default [kg/m³] (carbon and low-alloy steel, as T&D programs
 /// buoy the string with it).
 pub const STEEL_DENSITY_KG_M3: f64 = 7850.0;

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use fmi2::Bounded;
+use model_kit::Bounded;
 
 /// Everything that can go wrong when building or running a simulation.
 #[derive(Debug, thiserror::Error)]
@@ -18,7 +18,7 @@ pub enum Error {
         allowed: String,
     },
     /// A value is outside the valid range of its variable or field (the message says
-    /// which, the value and the range, in the words of [`fmi2::Range`]).
+    /// which, the value and the range, in the words of [`model_kit::Range`]).
     #[error("{message}")]
     OutOfRange {
         /// Name of the variable or field (its last component: what a file spells).
@@ -76,9 +76,14 @@ pub enum Error {
         /// What is allowed.
         allowed: &'static str,
     },
-    /// The drawworks of a rig refused an input or a state.
-    #[error("drawworks: {0}")]
-    Drawworks(#[from] drawworks::Error),
+    /// Another model of a rig (the drawworks) refused an input or a state.
+    #[error("{model}: {message}")]
+    Coupled {
+        /// Which model.
+        model: &'static str,
+        /// Its message.
+        message: String,
+    },
     /// The solution became non-finite (should not happen inside the stability limit).
     #[error("the solution became non-finite at t = {time} s (node {node})")]
     NonFinite {
@@ -94,7 +99,7 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
     /// Shorthand for [`Error::InvalidParameter`]; the value is shown as
-    /// [`fmi2::Bounded::show`] does (`1e300`, not 300 digits).
+    /// [`model_kit::Bounded::show`] does (`1e300`, not 300 digits).
     pub fn param(name: &str, value: impl Bounded, allowed: &str) -> Self {
         Error::InvalidParameter {
             name: name.to_string(),
@@ -132,9 +137,9 @@ pub fn require_non_negative(name: &str, value: f64) -> Result<()> {
 }
 
 /// Checks that `value` is within `[min, max]` (NaN never is), in the words of the FMU's
-/// range checks ([`fmi2::Range`]); `unit` as written in messages.
+/// range checks ([`model_kit::Range`]); `unit` as written in messages.
 pub fn require_within(name: &str, value: f64, (min, max): (f64, f64), unit: &str) -> Result<()> {
-    fmi2::Range::new(min, max)
+    model_kit::Range::new(min, max)
         .check(name, &value, unit)
         .map(|_| ())
         .map_err(|message| Error::OutOfRange {

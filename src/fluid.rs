@@ -26,12 +26,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_non_negative, require_positive};
 use crate::limits::MIN_NOZZLE_AREA_M2;
-
-/// Gravitational acceleration [m/s²].
-pub const GRAVITY_M_S2: f64 = 9.81;
-
-/// Pascals per psi.
-pub const PA_PER_PSI: f64 = 6894.757;
+use model_kit::units::{INCH_M, PA_PER_PSI};
 
 /// Standpipe pressure rating [Pa]: 7500 psi (51.7 MPa), the working pressure of the
 /// largest rig mud systems (offshore mud pumps, standpipe manifolds and rotary hoses;
@@ -112,7 +107,7 @@ impl Default for Fluid {
             yield_point: 3.0,
             pump_rate: 0.0,
             annulus_back_pressure: 0.0,
-            hole_diameter: 8.5 * crate::drillstring::INCH_M,
+            hole_diameter: 8.5 * INCH_M,
             pipe_drag_coefficient: 0.0,
             mud_damping_scale: 0.0,
             bit_nozzle_area: 0.0,

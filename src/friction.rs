@@ -10,7 +10,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_non_negative, require_positive};
-use crate::fluid::GRAVITY_M_S2;
+use model_kit::units::GRAVITY_M_S2;
 
 /// Which of the paper's four models runs (SPEC §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]

@@ -3,26 +3,27 @@
 //!
 //! Build a [`ModelConfig`] (the paper's case by default), turn it into a [`Simulation`]
 //! with [`ModelConfig::build`], then [`Simulation::advance`] it step by step with the hook
-//! displacement and WOB as inputs and read [`Simulation::outputs`]. The FMU (`fmi2`) and the
-//! command-line tool `dtd` are thin layers over exactly this.
+//! displacement and WOB as inputs and read [`Simulation::outputs`]. Its interface (every
+//! parameter, input and output) is declared once in [`variables`]; the FMU
+//! (`fmus/DynamicTorqueDrag`), the rig and the command-line tool `dtd` are thin layers over
+//! exactly this, and this crate knows nothing of FMI.
 
 pub mod bit;
 pub mod config;
 pub mod drillstring;
 pub mod error;
 pub mod fluid;
-pub mod fmi2;
 pub mod friction;
 pub mod integrity;
 pub mod kernel;
 pub mod limits;
 pub mod mesh;
 pub mod models;
-pub mod rig;
 pub mod rotation;
 pub mod scenario;
 pub mod solver;
 pub mod survey;
+pub mod variables;
 pub mod well;
 
 pub use config::{ModelConfig, Numerics, StringConfig};

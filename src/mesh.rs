@@ -30,11 +30,12 @@
 
 use crate::drillstring::{DrillString, Section};
 use crate::error::{Error, Result, require_positive};
-use crate::fluid::{Fluid, GRAVITY_M_S2};
+use crate::fluid::Fluid;
 use crate::friction::{FrictionConfig, NormalForce};
 use crate::integrity::SegmentLimits;
 use crate::limits::MAX_SEGMENTS;
 use crate::well::Well;
+use model_kit::units::GRAVITY_M_S2;
 
 /// Per-segment and per-node constants of a discretised string in its well.
 #[derive(Debug, Clone)]

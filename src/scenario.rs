@@ -33,7 +33,7 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi2::Bounded;
+use model_kit::Bounded;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
@@ -45,6 +45,7 @@ use crate::limits::{
     MAX_TOP_DRIVE_RPM, MAX_TORQUE_ON_BIT_N_M, MAX_WOB_N, read_input_file,
 };
 use crate::solver::{Outputs, Simulation, StepInput};
+use model_kit::units::RAD_S_PER_RPM;
 
 /// Simulated time [s]: up to a day.
 const DURATION: (f64, f64) = (1e-3, 86400.0);
@@ -61,7 +62,7 @@ const HOOK_ROP: (f64, f64) = (-MAX_HOOK_SPEED_M_S, MAX_HOOK_SPEED_M_S);
 /// WOB mean and amplitude [N].
 const WOB: (f64, f64) = (0.0, MAX_WOB_N);
 /// Top-drive speed of a rotation profile [rpm].
-pub(crate) const TOP_DRIVE_RPM: (f64, f64) = (-MAX_TOP_DRIVE_RPM, MAX_TOP_DRIVE_RPM);
+pub const TOP_DRIVE_RPM: (f64, f64) = (-MAX_TOP_DRIVE_RPM, MAX_TOP_DRIVE_RPM);
 /// Torque on bit of a rotation profile [N·m].
 const TORQUE_ON_BIT: (f64, f64) = (-MAX_TORQUE_ON_BIT_N_M, MAX_TORQUE_ON_BIT_N_M);
 /// WOB frequency [Hz].
@@ -280,9 +281,6 @@ fn piecewise_linear(time: &[f64], values: &[f64], t: f64) -> f64 {
     }
 }
 
-/// One revolution per minute [rad/s].
-pub const RAD_S_PER_RPM: f64 = std::f64::consts::PI / 30.0;
-
 /// Top-drive speed and torque on bit over time.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -402,7 +400,7 @@ pub enum Interpolation {
 }
 
 /// Default output interval of a scenario file [s].
-pub(crate) fn default_output_step() -> f64 {
+pub fn default_output_step() -> f64 {
     0.01
 }
 
@@ -550,7 +548,7 @@ impl ScenarioFile {
 
 /// Checks a run's `duration` and `output_step` [s]: both > 0, at most
 /// [`MAX_OUTPUT_SAMPLES`] output samples.
-pub(crate) fn check_timing(duration: f64, output_step: f64) -> Result<()> {
+pub fn check_timing(duration: f64, output_step: f64) -> Result<()> {
     require_within("duration", duration, DURATION, "s")?;
     require_within("output_step", output_step, OUTPUT_STEP, "s")?;
     let samples = duration / output_step;
@@ -569,7 +567,7 @@ pub(crate) fn check_timing(duration: f64, output_step: f64) -> Result<()> {
 
 /// Reads the TOML file `path` into `T`; returns it with the text. Parse errors name the
 /// file, the line and the field.
-pub(crate) fn read_toml<T: DeserializeOwned>(path: &Path) -> Result<(T, String)> {
+pub fn read_toml<T: DeserializeOwned>(path: &Path) -> Result<(T, String)> {
     let bytes = read_input_file(path, "scenario")?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
@@ -589,13 +587,13 @@ pub(crate) fn read_toml<T: DeserializeOwned>(path: &Path) -> Result<(T, String)>
 
 /// A warning `w` (it starts with the variable's name) about the file `path` (text `text`),
 /// with the file and the line of the field.
-pub(crate) fn located_warning(path: &Path, text: &str, w: String) -> String {
+pub fn located_warning(path: &Path, text: &str, w: String) -> String {
     let name = w.split(' ').next().unwrap_or_default();
     Error::file(path, field_line(text, name), w.clone()).to_string()
 }
 
 /// A validation error of the file `path` (text `text`), with the line of the field named.
-pub(crate) fn locate(path: &Path, text: &str, e: Error) -> Error {
+pub fn locate(path: &Path, text: &str, e: Error) -> Error {
     let line = match &e {
         Error::InvalidParameter { name, .. } | Error::OutOfRange { name, .. } => {
             field_line(text, name)

@@ -520,7 +520,7 @@ impl Simulation {
         check_finite("torque_on_bit", input.torque_on_bit)?;
         check_finite("torque_on_bit_rate", input.torque_on_bit_rate)?;
 
-        let steps = fmi2::substeps(h, self.dt_max);
+        let steps = model_kit::substeps(h, self.dt_max);
         let nodes = self.mesh.segments() + 1;
         let elastic = matches!(
             self.friction.model,

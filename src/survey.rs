@@ -9,7 +9,7 @@ use std::path::Path;
 use nalgebra::Vector3;
 use roxmltree::{Document, Node};
 
-use fmi2::Bounded;
+use model_kit::Bounded;
 
 use crate::error::{Error, Result};
 use crate::limits::{

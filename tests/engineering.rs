@@ -9,10 +9,10 @@ use std::path::{Path, PathBuf};
 
 use common::{build, run, scratch_dir, static_loads};
 
-use dynamic_torque_drag::fluid::GRAVITY_M_S2;
 use dynamic_torque_drag::integrity::Buckling;
 use dynamic_torque_drag::well::WellConfig;
 use dynamic_torque_drag::{Error, FrictionModel, InitialFriction, ModelConfig, StepInput};
+use model_kit::units::GRAVITY_M_S2;
 
 /// A straight hole at `inclination_deg` from the surface to `md` [m], as a survey CSV.
 fn straight_survey(tag: &str, inclination_deg: f64, md: f64) -> PathBuf {

@@ -13,10 +13,11 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 use std::path::Path;
 
 use common::{build, frictionless, vertical};
-use dynamic_torque_drag::fluid::{Fluid, GRAVITY_M_S2};
+use dynamic_torque_drag::fluid::Fluid;
 use dynamic_torque_drag::models::{StaticMode, static_hook_load};
 use dynamic_torque_drag::well::WellConfig;
 use dynamic_torque_drag::{FrictionModel, ModelConfig, Simulation, StepInput};
+use model_kit::units::GRAVITY_M_S2;
 
 const G: f64 = GRAVITY_M_S2;
 

@@ -12,11 +12,12 @@ use common::{
     wave_speed,
 };
 
-use dynamic_torque_drag::drillstring::{INCH_M, Section};
-use dynamic_torque_drag::fluid::{Fluid, GRAVITY_M_S2};
+use dynamic_torque_drag::drillstring::Section;
+use dynamic_torque_drag::fluid::Fluid;
 use dynamic_torque_drag::models::{StaticMode, rigid_string_forces, static_hook_load};
 use dynamic_torque_drag::well::{Well, WellConfig};
 use dynamic_torque_drag::{Error, FrictionModel, InitialFriction, ModelConfig};
+use model_kit::units::{GRAVITY_M_S2, INCH_M};
 
 // Compared with: d'Alembert — a disturbance at the top of a bar reaches the far end after
 // L/c, c = sqrt(EA/ρA).

@@ -9,9 +9,9 @@ use std::path::{Path, PathBuf};
 
 use common::{build, scratch_dir, static_loads};
 
-use dynamic_torque_drag::fluid::GRAVITY_M_S2;
 use dynamic_torque_drag::well::WellConfig;
 use dynamic_torque_drag::{ModelConfig, StepInput};
+use model_kit::units::GRAVITY_M_S2;
 use nalgebra::Vector3;
 
 /// A survey station: MD [m], inclination [deg], azimuth [deg].

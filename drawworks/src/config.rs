@@ -155,11 +155,11 @@ impl Default for DrawworksConfig {
 
 impl DrawworksConfig {
     /// Checks every parameter against the valid range of its FMU variable (the table in
-    /// [`crate::fmi2::variables`] holds them, so the FMU and scenario files refuse with the
+    /// [`crate::variables`] holds them, so the FMU and scenario files refuse with the
     /// same words), and that `initial_line_on_drum` fits on the drum; returns the warnings
     /// of legal but suspicious values.
     pub fn validate(&self) -> Result<Vec<String>> {
-        let warnings = crate::fmi2::variables::check_parameters(self)?;
+        let warnings = crate::variables::check_parameters(self)?;
         if self.wraps_per_layer > 0 {
             let half = self.wraps_per_layer as f64
                 * std::f64::consts::TAU

@@ -1,6 +1,6 @@
 //! Errors of the drawworks model: each says what was wrong and what is allowed.
 
-use fmi2::Bounded;
+use model_kit::Bounded;
 
 /// Everything the drawworks refuses.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -16,7 +16,7 @@ pub enum Error {
         allowed: String,
     },
     /// A parameter or input is outside the valid range of its FMU variable (the message says
-    /// which, the value and the range, in the words of [`fmi2::Range`]).
+    /// which, the value and the range, in the words of [`model_kit::Range`]).
     #[error("{message}")]
     OutOfRange {
         /// Variable name, as in the FMU.
@@ -54,7 +54,7 @@ pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
     /// Shorthand for [`Error::InvalidParameter`].
-    /// The value is shown as [`fmi2::Bounded::show`] does (`1e300`, not 300 digits).
+    /// The value is shown as [`model_kit::Bounded::show`] does (`1e300`, not 300 digits).
     pub fn param(name: &'static str, value: impl Bounded, allowed: &str) -> Self {
         Error::InvalidParameter {
             name,

@@ -23,10 +23,10 @@
 
 pub mod config;
 pub mod error;
-pub mod fmi2;
 pub mod model;
 pub mod tackle;
+pub mod variables;
 
 pub use config::{ControlMode, DrawworksConfig};
 pub use error::{Error, Result};
-pub use model::{Drawworks, GRAVITY_M_S2, Outputs, State, StepInputs};
+pub use model::{Drawworks, Outputs, State, StepInputs};

@@ -39,15 +39,14 @@
 //!   friction, which makes the weight indicator read the lowering load heavier
 //!   ([`crate::tackle`]: × 1.186 on 10 lines at K = 0.9615).
 
-use fmi2::Range;
+use model_kit::Range;
+use model_kit::units::GRAVITY_M_S2;
 use serde::{Deserialize, Serialize};
 
 use crate::config::{ControlMode, DrawworksConfig};
 use crate::error::{Error, Result};
 use crate::tackle::{Tensions, friction_after_travel, tensions};
 
-/// Gravity [m/s²], the value of the string model.
-pub const GRAVITY_M_S2: f64 = 9.81;
 /// A hook load this far below zero [N] is taken as a master's rounding of 0; below it, it
 /// is refused (the string cannot push the hook up through the elevator).
 pub const HOOK_LOAD_ROUNDING_N: f64 = 1.0;
@@ -264,7 +263,7 @@ impl Drawworks {
             WOB_SETPOINT_RANGE_N,
             "N",
         )?;
-        let steps = fmi2::substeps(h, self.dt_max);
+        let steps = model_kit::substeps(h, self.dt_max);
         if steps > MAX_SUBSTEPS_PER_CALL {
             return Err(Error::InvalidInput {
                 name: "step size",

@@ -3,7 +3,8 @@
 //! the brake, the slips; and the refusals.
 
 use drawworks::tackle::{hoisting_efficiency, lowering_factor};
-use drawworks::{Drawworks, DrawworksConfig, Error, GRAVITY_M_S2, Outputs, StepInputs};
+use drawworks::{Drawworks, DrawworksConfig, Error, Outputs, StepInputs};
+use model_kit::units::GRAVITY_M_S2;
 
 const STRING_LOAD_N: f64 = 800e3;
 

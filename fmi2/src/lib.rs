@@ -3,9 +3,11 @@
 //!
 //! A model implements [`Model`] (its variables table, start values, initialization, step,
 //! state snapshot) in safe Rust and knows nothing of C; this crate owns the entry points
-//! ([`entry`]), the allowed-state table ([`slave`]), logging, FMU-state serialization, the
-//! variables-table mechanics ([`variables`], valid ranges [`range`]) and the model description ([`model_description`]),
-//! and says how a communication step splits into sub-steps ([`substeps`]).
+//! ([`entry`]), the allowed-state table ([`slave`]), logging, FMU-state serialization, and
+//! the model description ([`model_description`]). A model declares its variables with the
+//! FMI-free `model_kit` crate ([`variables`], valid ranges [`range`], how a step splits
+//! into sub-steps [`substeps`]: re-exported here); this crate turns that declaration into
+//! the get/set dispatch and `modelDescription.xml`.
 //! It knows nothing of drilling, and holds the only `unsafe` code of the workspace.
 //!
 //! Each FMU is its own `cdylib` whose whole source is `fmi2::export_fmi2!(TheModel);`.
@@ -13,19 +15,17 @@
 pub mod entry;
 pub mod model;
 pub mod model_description;
-pub mod range;
 pub mod resources;
 pub mod slave;
-pub mod substeps;
 pub mod types;
 pub mod units;
-pub mod variables;
+
+pub use model_kit::{range, real_output, settable_real, substeps, variables};
 
 pub use model::{Model, StepError};
 pub use model_description::{Description, Enumeration, SimpleType, Unit};
 pub use range::{Bounded, Range};
 pub use slave::Status;
-pub use substeps::substeps;
 pub use variables::{Causality, Setter, Variable};
 
 /// Exports the FMI 2.0 Co-Simulation functions (`fmi2Instantiate`, `fmi2DoStep`, ...) of

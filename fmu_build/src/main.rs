@@ -1,4 +1,4 @@
-//! Builds the FMUs' cdylibs (`fmus/*`) in release mode and packages, under `target/fmu/`:
+//! Builds the FMUs' cdylibs (`fmus/*/export`) in release mode and packages, under `target/fmu/`:
 //!
 //! - `DynamicTorqueDrag.fmu` and `Drawworks.fmu`: `modelDescription.xml` and
 //!   `documentation/index.html` generated from each model's variables table,
@@ -20,7 +20,7 @@ type BuildResult<T> = Result<T, Box<dyn std::error::Error>>;
 struct Fmu {
     /// modelIdentifier.
     id: &'static str,
-    /// Package of the cdylib under `fmus/`.
+    /// Package of the cdylib (`fmus/<id>/export`).
     package: &'static str,
     /// `modelDescription.xml`.
     xml: String,
@@ -46,19 +46,19 @@ fn main() -> ExitCode {
 }
 
 fn build() -> BuildResult<Vec<PathBuf>> {
-    use drawworks::fmi2::model_description as drawworks_md;
-    use dynamic_torque_drag::fmi2::model_description as dtd_md;
+    use drawworks_fmu::model_description as drawworks_md;
+    use dynamic_torque_drag_fmu::model_description as dtd_md;
     let fmus = [
         Fmu {
             id: dtd_md::MODEL_IDENTIFIER,
-            package: "dynamic_torque_drag_fmu",
+            package: "dynamic_torque_drag_export",
             xml: dtd_md::model_description_xml(),
             documentation: dtd_md::documentation_html(),
             resources: Some("resources"),
         },
         Fmu {
             id: drawworks_md::MODEL_IDENTIFIER,
-            package: "drawworks_fmu",
+            package: "drawworks_export",
             xml: drawworks_md::model_description_xml(),
             documentation: drawworks_md::documentation_html(),
             resources: None,

@@ -11,7 +11,7 @@
 
 The driller (lever, brake, the autodriller's WOB set point and the top-drive speed over
 time) comes from the rig scenario's `[driller]` table, read here with the same rules as
-`dtd rig` (`src/rig.rs`, `Driller`): the native-versus-master comparison of
+`dtd rig` (`rig/src/lib.rs`, `Driller`): the native-versus-master comparison of
 tests/python/test_rig.py keeps the two equal.
 
 Drilling on bottom (`DRILLING_SSP`, target/fmu/Drilling.ssp, the case of
@@ -75,7 +75,7 @@ DRILLING_RECORDED = [
     ("string", "bit_torque"),
     ("drawworks", "hook_displacement"),
 ]
-# The autodriller's ROP limit when the top drive turns [m/s]: 120 m/h, as tests/drilling.rs
+# The autodriller's ROP limit when the top drive turns [m/s]: 120 m/h, as rig/tests/drilling.rs
 # (at 120 rpm plus the motor's 150 rpm the bit drills 64 m/h at 100 kN, beyond the default
 # 60 m/h, which would hold the surface WOB below its set point).
 ROTATING_ROP_LIMIT = 120.0 / 3600.0
@@ -338,7 +338,7 @@ def error_table(steps_ms=STEPS_MS, scenario=SCENARIO):
 
 def rotating_drilling_scenario(folder, rpm, rop_limit=ROTATING_ROP_LIMIT, bottom_offset=ROTATING_BOTTOM_OFFSET):
     """`DRILLING_SCENARIO` with the top drive at `rpm` from t = 0, the autodriller's ROP
-    limit at `rop_limit` [m/s] (as tests/drilling.rs turns it) and the bottom
+    limit at `rop_limit` [m/s] (as rig/tests/drilling.rs turns it) and the bottom
     `bottom_offset` [m] below the bit, written into `folder`; returns its path and the
     Drilling.ssp parameters that differ ({(component, name): value}). The top-drive speed
     is the driller's, read from the scenario's `[driller]` table by `Driller` and set on the

@@ -7,11 +7,10 @@ use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 use dynamic_torque_drag::drillstring::Section;
-use dynamic_torque_drag::fluid::GRAVITY_M_S2;
 use dynamic_torque_drag::models::{StaticMode, static_hook_load};
-use dynamic_torque_drag::rig::RigFile;
 use dynamic_torque_drag::well::WellConfig;
 use dynamic_torque_drag::{InitialFriction, ModelConfig, Simulation, StepInput};
+use model_kit::units::GRAVITY_M_S2;
 
 /// The paper's string in a vertical hole `length` [m] deep, otherwise the defaults.
 pub fn vertical(length: f64) -> ModelConfig {
@@ -199,14 +198,6 @@ impl Mean {
     pub fn value(&self) -> f64 {
         self.sum / self.count as f64
     }
-}
-
-/// A rig scenario shipped in `scenarios/rig/`.
-pub fn rig_scenario(name: &str) -> RigFile {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenarios/rig")
-        .join(name);
-    RigFile::load(&path).expect("valid scenario")
 }
 
 /// The folder `dtd-<name>-<process id>` in the system's temporary folder, created if missing.

@@ -1,4 +1,7 @@
-//! `binaries/linux64/Drawworks.so`: the FMI 2.0 Co-Simulation functions of the Drawworks
-//! model (`drawworks::fmi2`).
+//! The Drawworks as an FMU: the glue from the drawworks model's declaration
+//! ([`drawworks::variables`]) to the FMI crate: [`model_description`] (identifier, units,
+//! dependencies, documentation) and [`instance`], which drives a [`drawworks::Drawworks`]
+//! as an [`fmi2::Model`]. The FMI 2.0 machinery is the `fmi2` crate; `export/` exports it.
 
-fmi2::export_fmi2!(drawworks::fmi2::instance::Instance);
+pub mod instance;
+pub mod model_description;

@@ -1,4 +1,9 @@
-//! `binaries/linux64/DynamicTorqueDrag.so`: the FMI 2.0 Co-Simulation functions of the
-//! DynamicTorqueDrag model (`dynamic_torque_drag::fmi2`).
+//! DynamicTorqueDrag as an FMU: the glue from the string model's declaration
+//! ([`dynamic_torque_drag::variables`]) to the FMI crate. [`model_description`] says what
+//! the model description adds to the declared variables (identifier, units and types,
+//! dependencies, documentation); [`instance`] drives a [`dynamic_torque_drag::Simulation`]
+//! as an [`fmi2::Model`]. The FMI 2.0 machinery itself (entry points, state machine,
+//! logging, state serialization) is the `fmi2` crate; `export/` exports it.
 
-fmi2::export_fmi2!(dynamic_torque_drag::fmi2::instance::Instance);
+pub mod instance;
+pub mod model_description;

@@ -1,0 +1,268 @@
+//! One Drawworks FMU instance: the variable values and the [`Drawworks`] they drive, as an
+//! [`fmi2::Model`]. The `fmi2` crate's state machine decides when each is called.
+
+use std::path::PathBuf;
+
+use fmi2::{Description, StepError};
+use serde::{Deserialize, Serialize};
+
+use crate::model_description::DESCRIPTION;
+use drawworks::model::{Drawworks, State, StepInputs};
+use drawworks::variables::Values;
+
+/// What an instance can store and restore besides the time (fmi2GetFMUstate).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    hook_load: f64,
+    hook_speed_command: f64,
+    wob_setpoint: f64,
+    brake_engaged: bool,
+    string_in_slips: bool,
+    previous_hook_load: Option<(f64, f64)>,
+    state: State,
+}
+
+/// One FMU instance.
+pub struct Instance {
+    values: Values,
+    drawworks: Option<Drawworks>,
+    /// Rate of `hook_load` the master set for the next step (fmi2SetRealInputDerivatives).
+    hook_load_rate: Option<f64>,
+    /// Hook load and step size of the last step taken: the first-order hold's history.
+    previous_hook_load: Option<(f64, f64)>,
+}
+
+impl Instance {
+    /// Builds the drawworks at rest, brake holding, in equilibrium with the hook load set.
+    fn build(&mut self) -> Result<(), String> {
+        let mut drawworks =
+            Drawworks::new(self.values.config.clone()).map_err(|e| e.to_string())?;
+        drawworks
+            .initialize(self.values.hook_load)
+            .map_err(|e| e.to_string())?;
+        self.values.outputs = *drawworks.outputs();
+        self.drawworks = Some(drawworks);
+        self.previous_hook_load = None;
+        Ok(())
+    }
+}
+
+impl fmi2::Model for Instance {
+    type Values = Values;
+    type Snapshot = Snapshot;
+
+    fn description() -> &'static Description<Values> {
+        &DESCRIPTION
+    }
+
+    /// A new instance with the default rig (the drawworks crate's defaults).
+    fn new(_resources: Option<PathBuf>) -> Self {
+        Instance {
+            values: Values::default(),
+            drawworks: None,
+            hook_load_rate: None,
+            previous_hook_load: None,
+        }
+    }
+
+    fn values(&self) -> &Values {
+        &self.values
+    }
+
+    fn values_mut(&mut self) -> &mut Values {
+        &mut self.values
+    }
+
+    /// The outputs at rest with the parameters and hook load set so far.
+    fn update_initial_outputs(&mut self) -> Result<(), String> {
+        self.build()
+    }
+
+    fn initialize(&mut self) -> Result<(), String> {
+        self.build()
+    }
+
+    /// The rate of `hook_load` (order 1) over the next step.
+    fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), String> {
+        let mut rate = self.hook_load_rate;
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            match (*vr, *order) {
+                (1, 1) if value.is_finite() => rate = Some(*value),
+                (1, 1) => return Err(format!("derivative {value} of hook_load: must be finite")),
+                (1, o) => {
+                    return Err(format!(
+                        "derivative order {o} of hook_load: only 1 is supported"
+                    ));
+                }
+                (2, _) => {} // the lever's rate: the speed loop sees the lever at the step start
+                (vr, _) => {
+                    return Err(format!(
+                        "value reference {vr} is not a continuous input (1, 2)"
+                    ));
+                }
+            }
+        }
+        self.hook_load_rate = rate;
+        Ok(())
+    }
+
+    /// Steps with the hook load following the rate the master set, else extrapolated
+    /// from the last two values given (first-order hold): the load set at t_k answers the
+    /// hook's motion up to t_k, and holding it over the step would make the drawworks see
+    /// it one step late (docs/rig.md §8). The first step holds it.
+    fn do_step(&mut self, h: f64) -> Result<(), StepError> {
+        let v = &self.values;
+        let rate = self
+            .hook_load_rate
+            .unwrap_or(match self.previous_hook_load {
+                Some((load, step)) => (v.hook_load - load) / step,
+                None => 0.0,
+            });
+        let inputs = StepInputs {
+            hook_load: v.hook_load,
+            hook_load_rate: rate,
+            hook_speed_command: v.hook_speed_command,
+            brake_engaged: v.brake_engaged,
+            wob_setpoint: v.wob_setpoint,
+            string_in_slips: v.string_in_slips,
+        };
+        let drawworks = self.drawworks.as_mut().expect("built in StepComplete");
+        // A refused step leaves the drawworks as it was (the crate restores it).
+        drawworks
+            .step(h, &inputs)
+            .map_err(|e| StepError::Refused(e.to_string()))?;
+        self.values.outputs = *drawworks.outputs();
+        // An input derivative holds for one step only.
+        self.hook_load_rate = None;
+        self.previous_hook_load = Some((inputs.hook_load, h));
+        Ok(())
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        let v = &self.values;
+        Snapshot {
+            hook_load: v.hook_load,
+            hook_speed_command: v.hook_speed_command,
+            wob_setpoint: v.wob_setpoint,
+            brake_engaged: v.brake_engaged,
+            string_in_slips: v.string_in_slips,
+            previous_hook_load: self.previous_hook_load,
+            state: self
+                .drawworks
+                .as_ref()
+                .expect("built in StepComplete")
+                .state()
+                .clone(),
+        }
+    }
+
+    fn restore(&mut self, snapshot: &Snapshot) -> Result<(), String> {
+        let drawworks = self.drawworks.as_mut().expect("built in StepComplete");
+        drawworks
+            .set_state(snapshot.state.clone())
+            .map_err(|e| e.to_string())?;
+        self.values.outputs = *drawworks.outputs();
+        self.values.hook_load = snapshot.hook_load;
+        self.values.hook_speed_command = snapshot.hook_speed_command;
+        self.values.wob_setpoint = snapshot.wob_setpoint;
+        self.values.brake_engaged = snapshot.brake_engaged;
+        self.values.string_in_slips = snapshot.string_in_slips;
+        self.previous_hook_load = snapshot.previous_hook_load;
+        self.hook_load_rate = None;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmi2::Model;
+
+    fn initialized(load: f64) -> Instance {
+        let mut i = Instance::new(None);
+        i.values.hook_load = load;
+        i.values.brake_engaged = false;
+        i.values.hook_speed_command = -0.5;
+        i.initialize().unwrap();
+        i
+    }
+
+    #[test]
+    fn values_of_a_ramp_are_followed_as_the_ramp_from_the_second_step() {
+        // A master passing only the values of a hook load rising at `rate`: the first step
+        // holds the load, every later one extrapolates it from the last two values, which
+        // is the ramp itself; so the FMU equals a drawworks given the ramp's rate.
+        let (load, rate, h) = (4e5, 2e5, 0.01);
+        let mut fmu = initialized(load);
+        let mut reference = fmu.drawworks.clone().unwrap();
+        let inputs = |k: usize, rate: f64| StepInputs {
+            hook_load: load + rate * k as f64 * h,
+            hook_load_rate: rate,
+            hook_speed_command: -0.5,
+            ..StepInputs::default()
+        };
+        for k in 0..100 {
+            fmu.values.hook_load = load + rate * k as f64 * h;
+            fmu.do_step(h).unwrap();
+            let given = if k == 0 { 0.0 } else { rate };
+            reference.step(h, &inputs(k, given)).unwrap();
+            let (a, b) = (fmu.values.outputs, *reference.outputs());
+            assert!(
+                (a.line_force - b.line_force).abs() < 1e-6 * b.line_force,
+                "step {k}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_derivative_set_by_the_master_takes_precedence_for_one_step() {
+        let (load, h) = (4e5, 0.01);
+        let mut fmu = initialized(load);
+        let mut held = fmu.drawworks.clone().unwrap();
+        for k in 0..50 {
+            // A load that jumps every step; the master says it is held (rate 0).
+            fmu.values.hook_load = load + if k % 2 == 0 { 0.0 } else { 5e4 };
+            fmu.set_input_derivatives(&[1], &[1], &[0.0]).unwrap();
+            fmu.do_step(h).unwrap();
+            let inputs = StepInputs {
+                hook_load: fmu.values.hook_load,
+                hook_speed_command: -0.5,
+                ..StepInputs::default()
+            };
+            held.step(h, &inputs).unwrap();
+            assert_eq!(fmu.values.outputs, *held.outputs(), "step {k}");
+        }
+        // Without the derivative the next step extrapolates: the outputs now differ.
+        fmu.values.hook_load = load + 1e5;
+        fmu.do_step(h).unwrap();
+        let inputs = StepInputs {
+            hook_load: load + 1e5,
+            hook_speed_command: -0.5,
+            ..StepInputs::default()
+        };
+        held.step(h, &inputs).unwrap();
+        assert!(fmu.values.outputs.line_force > held.outputs().line_force);
+    }
+
+    #[test]
+    fn the_extrapolation_history_is_part_of_the_fmu_state() {
+        let (load, h) = (4e5, 0.01);
+        let mut fmu = initialized(load);
+        fmu.do_step(h).unwrap();
+        fmu.values.hook_load = load + 1e4;
+        fmu.do_step(h).unwrap();
+        let snapshot = fmu.snapshot();
+        fmu.values.hook_load = load + 3e4;
+        fmu.do_step(h).unwrap();
+        let after = fmu.values.outputs;
+        fmu.restore(&snapshot).unwrap();
+        fmu.values.hook_load = load + 3e4;
+        fmu.do_step(h).unwrap();
+        assert_eq!(fmu.values.outputs, after);
+    }
+}

@@ -1,0 +1,150 @@
+//! One source of truth: the checked-in `fmus/Drawworks/modelDescription.xml` and the
+//! README's Drawworks table are what the drawworks' declaration (`drawworks/src/variables.rs`)
+//! generates, and the declaration itself is consistent.
+
+use std::path::Path;
+
+use drawworks::variables::{BOOLEANS, Causality, INTEGERS, REALS, Values};
+use drawworks::{Drawworks, DrawworksConfig};
+use drawworks_fmu::model_description::{DESCRIPTION, model_description_xml, variables_markdown};
+use test_support::{check_or_bless, check_or_bless_between};
+
+#[test]
+fn checked_in_model_description_matches_the_variable_table() {
+    check_or_bless(
+        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml")),
+        &model_description_xml(),
+        "fmus/Drawworks/modelDescription.xml drifted from drawworks/src/variables.rs: run `DTD_BLESS=1 cargo test --release -p drawworks_fmu --test fmu_description` and review the diff",
+    );
+}
+
+#[test]
+fn readme_variable_table_matches_the_variable_table() {
+    check_or_bless_between(
+        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md")),
+        "<!-- variables table: generated from drawworks/src/variables.rs -->\n",
+        "<!-- end of the variables table -->\n",
+        &variables_markdown(),
+        "README.md's Drawworks variables table drifted from drawworks/src/variables.rs: run `DTD_BLESS=1 cargo test --release -p drawworks_fmu --test fmu_description` and review the diff",
+    );
+}
+
+/// The outputs after initialization at `hook_load` [N] with `config`.
+fn initialized(config: DrawworksConfig, hook_load: f64) -> Values {
+    let mut dw = Drawworks::new(config.clone()).unwrap();
+    dw.initialize(hook_load).unwrap();
+    Values {
+        config,
+        hook_load,
+        outputs: *dw.outputs(),
+        ..Values::default()
+    }
+}
+
+#[test]
+fn outputs_declared_independent_at_initialization_are() {
+    // Another hook load and other parameters (lines, sheaves, block mass, line).
+    let other = DrawworksConfig {
+        lines: 8,
+        sheave_efficiency: 0.95,
+        travelling_mass: 20e3,
+        line_stiffness: 5e6,
+        ..DrawworksConfig::default()
+    };
+    let (a, b) = (
+        initialized(DrawworksConfig::default(), 0.0),
+        initialized(other, 1.5e6),
+    );
+    let declared = DESCRIPTION.initial_dependencies;
+    assert!(!declared.is_empty());
+    for (name, knowns) in declared {
+        assert!(knowns.is_empty(), "{name}: only 'none' is declared so far");
+        if let Some(v) = REALS.iter().find(|v| v.name == *name) {
+            assert_eq!((v.get)(&a), (v.get)(&b), "{name}");
+        } else {
+            let v = BOOLEANS.iter().find(|v| v.name == *name).expect(name);
+            assert_eq!((v.get)(&a), (v.get)(&b), "{name}");
+        }
+    }
+    // And a dependent one does depend: the test can fail.
+    let tension = REALS
+        .iter()
+        .find(|v| v.name == "fast_line_tension")
+        .unwrap();
+    assert_ne!((tension.get)(&a), (tension.get)(&b));
+}
+
+#[test]
+fn every_parameter_and_input_has_a_range_holding_its_default() {
+    let problems = DESCRIPTION.range_problems();
+    assert!(problems.is_empty(), "{problems:#?}");
+    assert!(
+        REALS
+            .iter()
+            .filter(|v| v.causality != Causality::Output)
+            .all(|v| v.range.is_some()),
+        "every input has a range too"
+    );
+}
+
+#[test]
+fn value_references_and_names_are_unique() {
+    assert_eq!(DESCRIPTION.check_unique(), Ok(()));
+}
+
+#[test]
+fn every_parameter_round_trips_its_default_and_impossible_values_are_refused() {
+    let defaults = Values::default();
+    let mut values = Values::default();
+    for v in REALS.iter().filter(|v| v.causality != Causality::Output) {
+        let set = v.set.expect("inputs and parameters are settable");
+        set(&mut values, (v.get)(&defaults))
+            .unwrap_or_else(|e| panic!("{}: default refused: {e}", v.name));
+        assert_eq!((v.get)(&values), (v.get)(&defaults), "{}", v.name);
+    }
+    let real = |name: &str| REALS.iter().find(|v| v.name == name).unwrap();
+    let integer = |name: &str| INTEGERS.iter().find(|v| v.name == name).unwrap();
+    let before = values.clone();
+    let refusal = real("sheave_efficiency")
+        .write(&mut values, 1.05)
+        .unwrap_err();
+    assert_eq!(
+        refusal,
+        "sheave_efficiency = 1.05: outside the valid range [0.5, 1]"
+    );
+    for bad in [f64::NAN, -1e300, 1e300, -2.0] {
+        let refusal = real("hook_load").write(&mut values, bad).unwrap_err();
+        assert!(
+            refusal.starts_with("hook_load = ")
+                && refusal.contains("outside the valid range [-1, 2e7] N"),
+            "{refusal}"
+        );
+        assert!(refusal.len() < 100, "{refusal}");
+    }
+    for (name, bad) in [
+        ("wob_setpoint", -1.0),
+        ("hook_speed_command", f64::INFINITY),
+    ] {
+        let refusal = real(name).write(&mut values, bad).unwrap_err();
+        assert!(refusal.starts_with(&format!("{name} = ")), "{refusal}");
+    }
+    for lines in [0, -3, 25] {
+        let refusal = integer("lines").write(&mut values, lines).unwrap_err();
+        assert!(refusal.starts_with("lines = "), "{refusal}");
+    }
+    assert_eq!(
+        values.config, before.config,
+        "a refused value changes nothing"
+    );
+    let warning = real("sheave_efficiency")
+        .write(&mut values, 0.8)
+        .unwrap()
+        .expect("a suspicious value warns");
+    assert!(warning.contains("suspicious"), "{warning}");
+    assert!(
+        REALS
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .all(|v| v.set.is_none())
+    );
+}

@@ -1,0 +1,283 @@
+//! One DynamicTorqueDrag FMU instance: the variable values and the simulation they drive,
+//! as an [`fmi2::Model`]. The `fmi2` crate's state machine decides when each is called.
+
+use std::path::PathBuf;
+
+use fmi2::{Description, StepError};
+use serde::{Deserialize, Serialize};
+
+use crate::model_description::DESCRIPTION;
+use dynamic_torque_drag::error::Error;
+use dynamic_torque_drag::fluid::StandpipeWatch;
+use dynamic_torque_drag::solver::{Simulation, State, StepInput};
+use dynamic_torque_drag::variables::{
+    FRICTION_STATES, HOOK_VELOCITY_VR, LIMIT_OUTPUTS, PUMP_RATE_VR, TOP_DRIVE_SPEED_VR,
+    TORQUE_ON_BIT_VR, Values,
+};
+
+/// What an instance can store and restore besides the time (fmi2GetFMUstate).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    hook_offset: f64,
+    hook_displacement: f64,
+    hook_velocity: f64,
+    wob: f64,
+    top_drive_speed: f64,
+    torque_on_bit: f64,
+    state: State,
+}
+
+/// One FMU instance.
+pub struct Instance {
+    resources: Option<PathBuf>,
+    values: Values,
+    sim: Option<Simulation>,
+    hook_offset: f64,
+    hook_rate: Option<f64>,
+    hook_acceleration: Option<f64>,
+    wob_rate: f64,
+    speed_rate: Option<f64>,
+    torque_on_bit_rate: f64,
+    /// Whether `values` holds the string-limit outputs of the current state.
+    limits_current: bool,
+    /// Whether `values` holds the friction states of the current state.
+    states_current: bool,
+    /// Standpipe pressures beyond any rig's rating.
+    standpipe: StandpipeWatch,
+    /// Warnings of the last initialization or step, for the logger.
+    warnings: Vec<String>,
+}
+
+impl Instance {
+    fn build(&mut self) -> Result<(), Error> {
+        let base = self.resources.clone().unwrap_or_else(|| PathBuf::from("."));
+        self.sim = Some(self.values.config.build(&base, self.values.wob)?);
+        self.publish();
+        Ok(())
+    }
+
+    /// Copies the simulation's outputs into the values importers read, except those that
+    /// cost a pass over the string: the string-limit outputs and the friction states
+    /// follow when a getter asks for them ([`fmi2::Model::calculate_value`]).
+    fn publish(&mut self) {
+        let sim = self.sim.as_ref().expect("published after a build");
+        self.values.outputs = *sim.outputs_without_limits();
+        self.values.friction_states.clear();
+        self.limits_current = false;
+        self.states_current = false;
+    }
+
+    /// Notes a standpipe pressure beyond the rating in the outputs just published.
+    fn watch_standpipe(&mut self) {
+        let o = &self.values.outputs;
+        self.warnings
+            .extend(self.standpipe.observe(o.time, o.standpipe_pressure));
+    }
+
+    /// Input derivatives hold for one step only.
+    fn clear_input_derivatives(&mut self) {
+        self.hook_rate = None;
+        self.hook_acceleration = None;
+        self.wob_rate = 0.0;
+        self.speed_rate = None;
+        self.torque_on_bit_rate = 0.0;
+    }
+}
+
+impl fmi2::Model for Instance {
+    type Values = Values;
+    type Snapshot = Snapshot;
+
+    fn description() -> &'static Description<Values> {
+        &DESCRIPTION
+    }
+
+    /// A new instance with the default (paper) parameters.
+    fn new(resources: Option<PathBuf>) -> Self {
+        Instance {
+            resources,
+            values: Values::default(),
+            sim: None,
+            hook_offset: 0.0,
+            hook_rate: None,
+            hook_acceleration: None,
+            wob_rate: 0.0,
+            speed_rate: None,
+            torque_on_bit_rate: 0.0,
+            limits_current: false,
+            states_current: false,
+            standpipe: StandpipeWatch::default(),
+            warnings: Vec::new(),
+        }
+    }
+
+    fn values(&self) -> &Values {
+        &self.values
+    }
+
+    fn values_mut(&mut self) -> &mut Values {
+        &mut self.values
+    }
+
+    /// The outputs of the initial equilibrium with the parameters set so far.
+    fn update_initial_outputs(&mut self) -> Result<(), String> {
+        self.build().map_err(|e| e.to_string())
+    }
+
+    /// Builds the model at static equilibrium.
+    fn initialize(&mut self) -> Result<(), String> {
+        self.build().map_err(|e| e.to_string())?;
+        self.hook_offset = self.values.hook_displacement;
+        self.standpipe = StandpipeWatch::default();
+        self.watch_standpipe();
+        Ok(())
+    }
+
+    /// Slope (order 1) or curvature (order 2) of an input over the next step.
+    fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), String> {
+        let mut staged = (
+            self.hook_rate,
+            self.hook_acceleration,
+            self.wob_rate,
+            self.speed_rate,
+            self.torque_on_bit_rate,
+        );
+        for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
+            if !value.is_finite() {
+                return Err(format!(
+                    "derivative {value} of value reference {vr}: must be finite"
+                ));
+            }
+            match (*vr, *order) {
+                (1, 1) => staged.0 = Some(*value),
+                (1, 2) => staged.1 = Some(*value),
+                (2, 1) => staged.2 = *value,
+                (TOP_DRIVE_SPEED_VR, 1) => staged.3 = Some(*value),
+                (TORQUE_ON_BIT_VR, 1) => staged.4 = *value,
+                // The pump rate is held over a step (fluid terms are recomputed only
+                // between steps): its derivatives are accepted and not used, as are
+                // second derivatives of the linear inputs.
+                (2 | TOP_DRIVE_SPEED_VR | TORQUE_ON_BIT_VR | PUMP_RATE_VR, 2)
+                | (PUMP_RATE_VR, 1) => {}
+                // The hook extrapolates with the velocity's value; its rate adds nothing.
+                (HOOK_VELOCITY_VR, _) => {}
+                (1 | 2 | TOP_DRIVE_SPEED_VR | TORQUE_ON_BIT_VR | PUMP_RATE_VR, o) => {
+                    return Err(format!("derivative order {o}: only 1 and 2 are supported"));
+                }
+                (vr, _) => {
+                    return Err(format!(
+                        "value reference {vr} is not a continuous input (1, 2, {HOOK_VELOCITY_VR}, {TOP_DRIVE_SPEED_VR}, {TORQUE_ON_BIT_VR}, {PUMP_RATE_VR})"
+                    ));
+                }
+            }
+        }
+        (
+            self.hook_rate,
+            self.hook_acceleration,
+            self.wob_rate,
+            self.speed_rate,
+            self.torque_on_bit_rate,
+        ) = staged;
+        Ok(())
+    }
+
+    /// The string-limit outputs and the friction states of the published state, the first
+    /// time one of them is read after a step.
+    fn calculate_value(&mut self, name: &str) {
+        let Some(sim) = self.sim.as_ref() else {
+            return;
+        };
+        if !self.limits_current && LIMIT_OUTPUTS.contains(&name) {
+            self.values.outputs = *sim.outputs();
+            self.limits_current = true;
+        } else if !self.states_current && name == FRICTION_STATES {
+            let states = sim.state().node_friction.iter().map(|f| f.letter());
+            self.values.friction_states.extend(states);
+            self.states_current = true;
+        }
+    }
+
+    fn do_step(&mut self, h: f64) -> Result<(), StepError> {
+        let v = &self.values;
+        let hook = v.hook_displacement - self.hook_offset;
+        // A master that passes the hook velocity as a value gets a hook that ramps from
+        // where it is to the position extrapolated to the step end: no lag of one step
+        // (the value set is that of the step start) and no jump (the ramp starts where the
+        // hook is). Input derivatives, where the master sets them, take precedence.
+        let hook_displacement = if v.use_hook_velocity && self.hook_rate.is_none() {
+            hook + v.hook_velocity * h
+        } else {
+            hook
+        };
+        let input = StepInput {
+            hook_displacement,
+            hook_velocity: self.hook_rate,
+            hook_acceleration: self.hook_acceleration,
+            wob: self.values.wob,
+            wob_rate: self.wob_rate,
+            top_drive_speed: self.values.top_drive_speed,
+            top_drive_acceleration: self.speed_rate,
+            torque_on_bit: self.values.torque_on_bit,
+            torque_on_bit_rate: self.torque_on_bit_rate,
+        };
+        let sim = self.sim.as_mut().expect("built in StepComplete");
+        let stepped = sim
+            .set_pump_rate(self.values.config.fluid.pump_rate)
+            .and_then(|()| sim.advance(h, &input));
+        // Also after an error (a refused step has changed nothing, a failed one has reached
+        // a non-finite state): the values read later on demand belong to the same state.
+        self.publish();
+        if let Err(e) = stepped {
+            return Err(if matches!(e, Error::NonFinite { .. }) {
+                StepError::Failed(e.to_string())
+            } else {
+                StepError::Refused(e.to_string())
+            });
+        }
+        self.clear_input_derivatives();
+        self.watch_standpipe();
+        Ok(())
+    }
+
+    /// The standpipe pressure's warnings (one each time it rises above the rating).
+    fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        let sim = self.sim.as_ref().expect("built in StepComplete");
+        Snapshot {
+            hook_offset: self.hook_offset,
+            hook_displacement: self.values.hook_displacement,
+            hook_velocity: self.values.hook_velocity,
+            wob: self.values.wob,
+            top_drive_speed: self.values.top_drive_speed,
+            torque_on_bit: self.values.torque_on_bit,
+            state: sim.state().clone(),
+        }
+    }
+
+    fn restore(&mut self, snapshot: &Snapshot) -> Result<(), String> {
+        let sim = self.sim.as_mut().expect("built in StepComplete");
+        sim.set_state(snapshot.state.clone())
+            .map_err(|e| e.to_string())?;
+        self.publish();
+        self.hook_offset = snapshot.hook_offset;
+        self.values.hook_displacement = snapshot.hook_displacement;
+        self.values.hook_velocity = snapshot.hook_velocity;
+        self.values.wob = snapshot.wob;
+        self.values.config.fluid.pump_rate = snapshot.state.pump_rate;
+        self.values.top_drive_speed = snapshot.top_drive_speed;
+        self.values.torque_on_bit = snapshot.torque_on_bit;
+        self.clear_input_derivatives();
+        // The restored pressure is where the watch stands; warnings are for rises.
+        let o = &self.values.outputs;
+        let _ = self.standpipe.observe(o.time, o.standpipe_pressure);
+        Ok(())
+    }
+}

@@ -1,0 +1,407 @@
+//! The rig: the drawworks ([`drawworks`]) and the string [`Simulation`] coupled in-process,
+//! step by step, the reference the co-simulation masters are measured against.
+//!
+//! Coupling. Both models advance together at the string's own internal time step Δt
+//! (≤ 0.9 Δs/c, 2e-4 s for the paper's string): each step hands the string's hook load at
+//! t_k to the drawworks, which takes one sub-step to t_k + Δt; the string then moves its
+//! hook from x_k with the block velocity v_{k+1} the drawworks just computed, which is
+//! exactly the block's own (symplectic Euler) path over the step. The pair is then one
+//! explicit scheme at the string's time step: there is no communication step to hold
+//! values over, hence no co-simulation error beyond the schemes' own.
+//!
+//! A rig scenario (TOML, `scenarios/rig/`) holds the string model (`[model]`, as in the
+//! string scenarios), the drawworks parameters (`[drawworks]`, see
+//! [`drawworks::DrawworksConfig`]) and what the driller does (`[driller]`): the hook speed
+//! lever as time-speed points, the intervals the brake is released, whether the string
+//! starts in the slips, and for drilling the WOB set point of the autodriller and the
+//! top-drive speed as time-value points.
+
+use std::path::{Path, PathBuf};
+
+use drawworks::model::{HOOK_SPEED_COMMAND_RANGE_M_S, WOB_SETPOINT_RANGE_N};
+use drawworks::{Drawworks, DrawworksConfig, StepInputs};
+use model_kit::Bounded;
+use serde::{Deserialize, Serialize};
+
+use dynamic_torque_drag::config::ModelConfig;
+use dynamic_torque_drag::error::{Error, Result};
+use dynamic_torque_drag::scenario::{
+    TOP_DRIVE_RPM, check_timing, default_output_step, locate, located_warning, read_toml,
+};
+use dynamic_torque_drag::solver::{Simulation, StepInput};
+
+/// What the driller does over time.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Driller {
+    /// Hook speed lever as `[time s, speed m/s (+ down)]` points, linear between them and
+    /// held after the last; none: the lever stays at 0.
+    pub speed: Vec<[f64; 2]>,
+    /// Intervals `[from s, to s]` during which the brake is released; set otherwise.
+    pub brake_released: Vec<[f64; 2]>,
+    /// The string starts in the slips, latched in the elevator, its weight on the slips:
+    /// it lifts when the lines carry it (picking up off the slips).
+    pub start_in_slips: bool,
+    /// WOB set point of the autodriller as `[time s, WOB N]` points (drawworks
+    /// `control_mode = "autodriller"`); none: 0.
+    pub wob_setpoint: Vec<[f64; 2]>,
+    /// Top-drive speed as `[time s, rpm]` points; none: the string does not turn.
+    pub rotary_speed_rpm: Vec<[f64; 2]>,
+}
+
+/// The driller's inputs at one time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DrillerInputs {
+    /// Hook speed lever [m/s, + down].
+    pub hook_speed: f64,
+    /// Brake set.
+    pub brake_engaged: bool,
+    /// Autodriller's WOB set point [N].
+    pub wob_setpoint: f64,
+    /// Top-drive speed [rad/s].
+    pub top_drive_speed: f64,
+}
+
+/// Piecewise-linear `[time, value]` points at time `t`, held beyond both ends; 0 if none.
+fn points_at(p: &[[f64; 2]], t: f64) -> f64 {
+    match p.iter().position(|q| q[0] > t) {
+        None => p.last().map_or(0.0, |q| q[1]),
+        Some(0) => p[0][1],
+        Some(i) => {
+            let ([t0, v0], [t1, v1]) = (p[i - 1], p[i]);
+            v0 + (v1 - v0) * (t - t0) / (t1 - t0)
+        }
+    }
+}
+
+impl Driller {
+    /// Hook speed command at time `t` [m/s, + down].
+    pub fn speed_at(&self, t: f64) -> f64 {
+        points_at(&self.speed, t)
+    }
+
+    /// Everything the driller sets at time `t`.
+    pub fn at(&self, t: f64) -> DrillerInputs {
+        DrillerInputs {
+            hook_speed: self.speed_at(t),
+            brake_engaged: self.brake_engaged_at(t),
+            wob_setpoint: points_at(&self.wob_setpoint, t),
+            top_drive_speed: points_at(&self.rotary_speed_rpm, t) * std::f64::consts::PI / 30.0,
+        }
+    }
+
+    /// Whether the brake is set at time `t`.
+    pub fn brake_engaged_at(&self, t: f64) -> bool {
+        !self.brake_released.iter().any(|&[a, b]| t >= a && t < b)
+    }
+
+    /// Checks the points; their values against the ranges of the Drawworks FMU's inputs
+    /// and the string scenarios' top-drive speed, in the same words.
+    fn validate(&self) -> Result<()> {
+        for (name, points, unit, range) in [
+            ("speed", &self.speed, "m/s", HOOK_SPEED_COMMAND_RANGE_M_S),
+            (
+                "wob_setpoint",
+                &self.wob_setpoint,
+                "N",
+                WOB_SETPOINT_RANGE_N,
+            ),
+            (
+                "rotary_speed_rpm",
+                &self.rotary_speed_rpm,
+                "rpm",
+                model_kit::Range::new(TOP_DRIVE_RPM.0, TOP_DRIVE_RPM.1),
+            ),
+        ] {
+            for (i, q) in points.iter().enumerate() {
+                if !(q[0].is_finite() && q[0] >= 0.0) {
+                    return Err(Error::param(
+                        name,
+                        format!("{q:?} (point {})", i + 1),
+                        "the time must be finite and >= 0 s",
+                    ));
+                }
+                range
+                    .check(name, &q[1], unit)
+                    .map_err(|message| Error::OutOfRange {
+                        name: name.to_string(),
+                        message: format!("{message} (point {})", i + 1),
+                    })?;
+                if i > 0 && q[0] <= points[i - 1][0] {
+                    return Err(Error::param(
+                        name,
+                        format!("{q:?} (point {})", i + 1),
+                        "times must increase from point to point",
+                    ));
+                }
+            }
+        }
+        for (i, &[a, b]) in self.brake_released.iter().enumerate() {
+            if !(a.is_finite() && b.is_finite() && a >= 0.0 && b > a) {
+                return Err(Error::param(
+                    "brake_released",
+                    format!("[{}, {}] (interval {})", a.show(), b.show(), i + 1),
+                    "must be [from >= 0 s, to > from]",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A rig case: the string, the drawworks, the driller, the duration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RigScenario {
+    /// Title for plots and logs.
+    pub name: String,
+    /// Simulated time [s].
+    pub duration: f64,
+    /// Output interval [s] (the coupling itself runs at the string's time step).
+    #[serde(default = "default_output_step")]
+    pub output_step: f64,
+    /// The string (as in the string scenarios).
+    #[serde(default)]
+    pub model: ModelConfig,
+    /// The drawworks.
+    #[serde(default)]
+    pub drawworks: DrawworksConfig,
+    /// What the driller does.
+    #[serde(default)]
+    pub driller: Driller,
+}
+
+/// One output row of a rig run.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct RigSample {
+    /// Time [s].
+    pub time: f64,
+    /// Hook load of the string: force of the string alone on the hook [N].
+    pub hook_load: f64,
+    /// Weight-indicator reading: lines × dead-line tension, travelling equipment included [N].
+    pub measured_hook_load: f64,
+    /// Fast-line tension [N].
+    pub fast_line_tension: f64,
+    /// Dead-line tension [N].
+    pub dead_line_tension: f64,
+    /// Hook position [m, + down, 0 at start].
+    pub hook_displacement: f64,
+    /// Hook velocity [m/s, + down].
+    pub hook_velocity: f64,
+    /// Driller's hook speed command [m/s, + down].
+    pub hook_speed_command: f64,
+    /// Brake set: 1, released: 0.
+    pub brake_engaged: u8,
+    /// The string is in the slips: 1, hanging from the hook: 0.
+    pub in_slips: u8,
+    /// Drum speed [rad/s, + hoisting].
+    pub drum_speed: f64,
+    /// Motor torque at the motor shaft [N·m, + hoisting].
+    pub motor_torque: f64,
+    /// Motor power [W, + motoring, − regenerating].
+    pub motor_power: f64,
+    /// Bit velocity [m/s, + down].
+    pub bit_velocity: f64,
+    /// Fraction of the string's nodes that stick [1].
+    pub stick_fraction: f64,
+    /// WOB the autodriller infers at surface [N].
+    pub surface_wob: f64,
+    /// Autodriller's WOB set point [N].
+    pub wob_setpoint: f64,
+    /// WOB at the bit [N].
+    pub wob_downhole: f64,
+    /// Rate of penetration [m/h].
+    pub rop_m_h: f64,
+    /// Hole depth [m MD].
+    pub hole_depth: f64,
+    /// Torque on bit [N·m].
+    pub bit_torque: f64,
+    /// Surface torque [N·m].
+    pub surface_torque: f64,
+    /// The bit is on bottom: 1, off: 0.
+    pub on_bottom: u8,
+    /// The autodriller has seen the tag: 1, not yet: 0.
+    pub tagged: u8,
+}
+
+/// A loaded rig scenario and the folder its relative file names resolve against.
+#[derive(Debug, Clone)]
+pub struct RigFile {
+    /// The scenario.
+    pub scenario: RigScenario,
+    /// Folder of the file.
+    pub base: PathBuf,
+    /// Legal but suspicious values (string and drawworks), each naming the file, line and
+    /// field.
+    pub warnings: Vec<String>,
+}
+
+/// The coupled pair at the current time.
+#[derive(Debug, Clone)]
+pub struct Rig {
+    /// The string.
+    pub string: Simulation,
+    /// The drawworks.
+    pub drawworks: Drawworks,
+    /// Whether the slips still hold the string.
+    pub in_slips: bool,
+}
+
+impl Rig {
+    /// Builds both models at rest: the string at its static equilibrium, the drawworks
+    /// holding its hook load on the brake (none when the string is in the slips).
+    pub fn new(string: Simulation, drawworks: DrawworksConfig, in_slips: bool) -> Result<Self> {
+        let mut drawworks = Drawworks::new(drawworks).map_err(drawworks_error)?;
+        let load = if in_slips {
+            0.0
+        } else {
+            string.outputs().hook_load
+        };
+        drawworks.initialize(load).map_err(drawworks_error)?;
+        Ok(Rig {
+            string,
+            drawworks,
+            in_slips,
+        })
+    }
+
+    /// Advances both models by one coupling step `dt` (at most the string's time step).
+    pub fn step(&mut self, dt: f64, driller: &DrillerInputs) -> Result<()> {
+        let x0 = self.drawworks.outputs().hook_displacement;
+        let inputs = StepInputs {
+            hook_load: self.string.outputs_without_limits().hook_load,
+            hook_load_rate: 0.0,
+            hook_speed_command: driller.hook_speed,
+            brake_engaged: driller.brake_engaged,
+            wob_setpoint: driller.wob_setpoint,
+            string_in_slips: self.in_slips,
+        };
+        self.drawworks.step(dt, &inputs).map_err(drawworks_error)?;
+        let block = *self.drawworks.outputs();
+        if self.in_slips && block.hook_velocity < 0.0 {
+            self.in_slips = false;
+        }
+        // The block's path over the step (one drawworks sub-step: x0 + v_{k+1} τ).
+        self.string.advance(
+            dt,
+            &StepInput {
+                hook_displacement: x0,
+                hook_velocity: Some((block.hook_displacement - x0) / dt),
+                top_drive_speed: driller.top_drive_speed,
+                ..StepInput::default()
+            },
+        )
+    }
+
+    /// The output row now.
+    pub fn sample(&self, driller: &DrillerInputs) -> RigSample {
+        let s = self.string.outputs_without_limits();
+        let d = self.drawworks.outputs();
+        RigSample {
+            time: d.time,
+            hook_load: s.hook_load,
+            measured_hook_load: d.measured_hook_load,
+            fast_line_tension: d.fast_line_tension,
+            dead_line_tension: d.dead_line_tension,
+            hook_displacement: d.hook_displacement,
+            hook_velocity: d.hook_velocity,
+            hook_speed_command: d.hook_speed_command,
+            brake_engaged: driller.brake_engaged.into(),
+            in_slips: self.in_slips.into(),
+            drum_speed: d.drum_speed,
+            motor_torque: d.motor_torque,
+            motor_power: d.motor_power,
+            bit_velocity: s.bit_velocity,
+            stick_fraction: s.stick_fraction,
+            surface_wob: d.surface_wob,
+            wob_setpoint: driller.wob_setpoint,
+            wob_downhole: s.wob_downhole,
+            rop_m_h: s.rop * 3600.0,
+            hole_depth: s.hole_depth,
+            bit_torque: s.bit_torque,
+            surface_torque: s.surface_torque,
+            on_bottom: s.on_bottom,
+            tagged: d.tagged.into(),
+        }
+    }
+}
+
+/// A drawworks error as the string's: parameter errors carry the scenario's field name,
+/// `drawworks.<name>`; the others read `drawworks: <what>`.
+fn drawworks_error(e: drawworks::Error) -> Error {
+    match e {
+        drawworks::Error::InvalidParameter {
+            name,
+            value,
+            allowed,
+        } => Error::param(&format!("drawworks.{name}"), value, &allowed),
+        drawworks::Error::OutOfRange { name, message } => Error::OutOfRange {
+            name: format!("drawworks.{name}"),
+            message,
+        },
+        other => Error::Coupled {
+            model: "drawworks",
+            message: other.to_string(),
+        },
+    }
+}
+
+impl RigFile {
+    /// Reads and validates a rig scenario; errors name the file, line and field. At most
+    /// [`dynamic_torque_drag::limits::MAX_OUTPUT_SAMPLES`] output samples.
+    pub fn load(path: &Path) -> Result<Self> {
+        let (scenario, text) = read_toml(path)?;
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let mut file = RigFile {
+            scenario,
+            base,
+            warnings: Vec::new(),
+        };
+        file.build().map_err(|e| locate(path, &text, e))?;
+        let s = &file.scenario;
+        let mut warnings = s.model.check_ranges()?;
+        warnings.extend(s.drawworks.validate().map_err(drawworks_error)?);
+        file.warnings = warnings
+            .into_iter()
+            .map(|w| located_warning(path, &text, w))
+            .collect();
+        Ok(file)
+    }
+
+    /// Validates everything and builds the coupled pair at rest.
+    pub fn build(&self) -> Result<Rig> {
+        let s = &self.scenario;
+        check_timing(s.duration, s.output_step)?;
+        s.driller.validate()?;
+        let string = s.model.build(&self.base, 0.0)?;
+        Rig::new(string, s.drawworks.clone(), s.driller.start_in_slips)
+    }
+
+    /// Runs the scenario, calling `progress(fraction)` now and then; returns the samples at
+    /// t = 0 and every output step, and the final rig.
+    pub fn run(&self, mut progress: impl FnMut(f64)) -> Result<(Vec<RigSample>, Rig)> {
+        let s = &self.scenario;
+        let mut rig = self.build()?;
+        let outputs = (s.duration / s.output_step).round().max(1.0) as usize;
+        let h = s.duration / outputs as f64;
+        let per_output = model_kit::substeps(h, rig.string.time_step());
+        let dt = h / per_output;
+        let d = &s.driller;
+        let mut series = Vec::with_capacity(outputs + 1);
+        series.push(rig.sample(&d.at(0.0)));
+        let mut k = 0usize;
+        for i in 0..outputs {
+            for _ in 0..per_output as usize {
+                let t = k as f64 * dt;
+                rig.step(dt, &d.at(t))?;
+                k += 1;
+            }
+            let t = k as f64 * dt;
+            series.push(rig.sample(&d.at(t)));
+            if (i + 1) % (outputs / 10).max(1) == 0 {
+                progress((i + 1) as f64 / outputs as f64);
+            }
+        }
+        Ok((series, rig))
+    }
+}
