@@ -117,7 +117,9 @@ class Log:
         self.index_curve = index_curve.text.strip() if index_curve is not None else self.mnemonics[0]
         if self.index_curve not in self.cells:
             raise WitsmlError(path, "the index curve is not in the mnemonicList", curve=self.index_curve)
-        if "time" in index_type:
+        #: Whether the index is a time (seconds since 1970 UTC) rather than a depth [m].
+        self.time_indexed = "time" in index_type
+        if self.time_indexed:
             self.index = np.array([self._time(c, k) for k, c in enumerate(self.cells[self.index_curve], start=1)])
         else:
             self.index = self.curve(self.index_curve, "length")

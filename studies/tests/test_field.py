@@ -84,6 +84,12 @@ def test_missing_curves_rows_and_time_going_back_are_refused(tmp_path):
     path.write_text(LOG.format(hkld_unit="N", first="1", second_time="x").replace(",500,20", ",500"))
     with pytest.raises(WitsmlError, match=r"short.xml, data row 2: 2 values, the mnemonicList has 3"):
         Log(path)
+    depth_log = tmp_path / "depth.xml"
+    depth_log.write_text(LOG.format(hkld_unit="N", first="1", second_time="110").replace("date time", "measured depth")
+                         .replace("2016-10-04T12:00:00.000Z", "100").replace("<unitList>unitless,", "<unitList>m,"))
+    assert not Log(depth_log).time_indexed
+    with pytest.raises(WitsmlError, match=r"depth.xml, curve `Time`: a depth-indexed log; strokes need time logs"):
+        strokes.curves([depth_log])
     path.write_text("<logs><log>")
     with pytest.raises(WitsmlError, match="cannot read the file as XML"):
         Log(path)

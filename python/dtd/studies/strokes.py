@@ -120,6 +120,9 @@ def curves(paths):
     """Series of every curve of CURVES from the logs `paths`, each from the log with the
     most samples of it; a curve no log has is refused naming the files."""
     logs = [Log(p) for p in paths]
+    for log in logs:
+        if not log.time_indexed:
+            raise WitsmlError(log.path, "a depth-indexed log; strokes need time logs", log.index_curve)
     out = {}
     for name, (mnemonic, quantity) in CURVES.items():
         having = [log for log in logs if log.has(mnemonic)]
