@@ -7,7 +7,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::scratch_dir;
+use common::{scratch_dir, volve};
 
 use dynamic_torque_drag::ModelConfig;
 use dynamic_torque_drag::survey::read_witsml;
@@ -15,22 +15,6 @@ use dynamic_torque_drag::well::{Well, WellConfig};
 
 /// Largest distance between our station positions and the file's [m] (issue 22).
 const POSITION_TOLERANCE_M: f64 = 0.1;
-
-/// The shared Volve data (`shared/data/volve` beside the repository or its worktree
-/// folder, or `$DTD_FIELD_DATA`).
-pub fn volve() -> PathBuf {
-    if let Some(dir) = std::env::var_os("DTD_FIELD_DATA") {
-        return PathBuf::from(dir);
-    }
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    root.ancestors()
-        .skip(1)
-        .map(|a| a.join("shared/data/volve"))
-        .find(|d| d.is_dir())
-        .expect(
-            "the Volve field data: shared/data/volve beside the repository, or set DTD_FIELD_DATA",
-        )
-}
 
 fn read(path: &Path) -> dynamic_torque_drag::survey::Trajectory {
     read_witsml(path, &std::fs::read(path).unwrap()).unwrap()
@@ -272,31 +256,4 @@ fn bad_trajectories_are_refused_naming_file_line_station_and_field() {
             "{name}: {err}"
         );
     }
-}
-
-#[test]
-fn dtd_survey_checks_a_trajectory_and_refuses_what_is_not_one() {
-    let run = |path: &Path| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_dtd"))
-            .arg("survey")
-            .arg(path)
-            .output()
-            .unwrap()
-    };
-    let out = run(&volve().join("F-9/trajectory.xml"));
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{text}");
-    assert!(
-        text.contains("25 stations to 1206 m MD")
-            && text.contains("against the file's positions at 25 stations"),
-        "{text}"
-    );
-    let csv = write("csv", "md,inc,az\n0,0,0\n100,1,0\n");
-    let out = run(&csv);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "{err}");
-    assert!(
-        err.contains("trajectory.xml") && err.contains("not well-formed XML"),
-        "{err}"
-    );
 }

@@ -597,3 +597,25 @@ fn bench_prints_every_case_with_every_kernel_and_the_limit() {
     }
     assert!(out.contains("threads, 10 km string"), "{out}");
 }
+
+#[test]
+fn dtd_survey_checks_a_trajectory_and_refuses_what_is_not_one() {
+    let run = |path: &Path| dtd().arg("survey").arg(path).output().unwrap();
+    let out = run(&common::volve().join("F-9/trajectory.xml"));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    assert!(
+        text.contains("25 stations to 1206 m MD")
+            && text.contains("against the file's positions at 25 stations"),
+        "{text}"
+    );
+    let csv = temp_dir("survey-csv").join("trajectory.xml");
+    std::fs::write(&csv, "md,inc,az\n0,0,0\n100,1,0\n").unwrap();
+    let out = run(&csv);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(
+        err.contains("trajectory.xml") && err.contains("not well-formed XML"),
+        "{err}"
+    );
+}

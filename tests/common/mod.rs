@@ -219,3 +219,19 @@ pub fn number_after(text: &str, prefix: &str) -> f64 {
         .and_then(|x| x.parse().ok())
         .unwrap_or_else(|| panic!("no number after {prefix:?} in {text}"))
 }
+
+/// The shared Volve data (`shared/data/volve` beside the repository or its worktree
+/// folder, or `$DTD_FIELD_DATA`).
+pub fn volve() -> PathBuf {
+    if let Some(dir) = std::env::var_os("DTD_FIELD_DATA") {
+        return PathBuf::from(dir);
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    root.ancestors()
+        .skip(1)
+        .map(|a| a.join("shared/data/volve"))
+        .find(|d| d.is_dir())
+        .expect(
+            "the Volve field data: shared/data/volve beside the repository, or set DTD_FIELD_DATA",
+        )
+}
