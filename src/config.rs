@@ -114,6 +114,32 @@ pub struct ModelConfig {
     pub bit: BitConfig,
 }
 
+/// Fields of the `[model]` tables renamed to their FMU variable's name: (table, old name,
+/// name). Scenario files still read the old names, with a warning naming the new one.
+pub const RENAMED_FIELDS: [(&str, &str, &str); 3] = [
+    ("friction", "model", "friction_model"),
+    ("friction", "initial", "initial_friction"),
+    ("fluid", "enabled", "fluid_enabled"),
+];
+
+/// The warnings for the old names of [`RENAMED_FIELDS`] in the `[model]` table `model` of
+/// a scenario file, each starting with the field's dotted name.
+pub fn renamed_field_warnings(model: Option<&toml::Table>) -> Vec<String> {
+    let mut warnings = Vec::new();
+    for (table, old, new) in RENAMED_FIELDS {
+        let used = model
+            .and_then(|m| m.get(table))
+            .and_then(toml::Value::as_table)
+            .is_some_and(|t| t.contains_key(old));
+        if used {
+            warnings.push(format!(
+                "{table}.{old} is an old name: write [model.{table}] {new}, the FMU's name (the old one is still read)"
+            ));
+        }
+    }
+    warnings
+}
+
 /// Segments per smallest radius of curvature and per string length, at least: a segment
 /// turns by at most 0.1 rad (its chord is then within θ²/24 < 0.05 % of the arc, and the
 /// contact-force fixed point of the static model contracts by μ k Δs / 2 <= 0.1 for μ <= 2),

@@ -70,7 +70,9 @@ pub const NOZZLE_DISCHARGE_COEFFICIENT: f64 = 0.95;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Fluid {
-    /// Whether the string is in mud at all (false: in air, no buoyancy).
+    /// Whether the string is in mud at all (false: in air, no buoyancy); `fluid_enabled` in
+    /// scenario files and the FMU.
+    #[serde(rename = "fluid_enabled", alias = "enabled")]
     pub enabled: bool,
     /// Mud density [kg/m³].
     pub mud_density: f64,

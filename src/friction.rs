@@ -79,7 +79,8 @@ pub enum NormalForce {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FrictionConfig {
-    /// Model choice.
+    /// Model choice (`friction_model` in scenario files and the FMU).
+    #[serde(rename = "friction_model", alias = "model")]
     pub model: FrictionModel,
     /// Maximum sticking friction factor μ_s.
     pub mu_static: f64,
@@ -95,7 +96,9 @@ pub struct FrictionConfig {
     pub breakaway: Breakaway,
     /// Normal force of the wall friction.
     pub normal_force: NormalForce,
-    /// Friction state at rest before the first step.
+    /// Friction state at rest before the first step (`initial_friction` in scenario files
+    /// and the FMU).
+    #[serde(rename = "initial_friction", alias = "initial")]
     pub initial: InitialFriction,
     /// Casing shoe [m MD]: above it the cased-hole factors apply, below it the open-hole
     /// ones. 0 = no casing: `mu_static` and `mu_dynamic` apply everywhere.

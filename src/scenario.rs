@@ -37,7 +37,7 @@ use model_kit::Bounded;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-use crate::config::ModelConfig;
+use crate::config::{ModelConfig, renamed_field_warnings};
 use crate::error::{Error, Result, require_within};
 use crate::kernel::Kernel;
 use crate::limits::{
@@ -426,7 +426,8 @@ impl ScenarioFile {
             base,
             warnings: Vec::new(),
         };
-        let warnings = file.validate().map_err(|e| locate(path, &text, e))?;
+        let mut warnings = file.validate().map_err(|e| locate(path, &text, e))?;
+        warnings.extend(renamed_warnings(&text));
         file.warnings = warnings
             .into_iter()
             .map(|w| located_warning(path, &text, w))
@@ -583,6 +584,13 @@ pub fn read_toml<T: DeserializeOwned>(path: &Path) -> Result<(T, String)> {
         Error::file(path, line, format!("{}{context}", e.message().trim()))
     })?;
     Ok((value, text))
+}
+
+/// The warnings for old field names ([`crate::config::RENAMED_FIELDS`]) in the `[model]`
+/// table of the scenario text `text` (which has been read already).
+pub fn renamed_warnings(text: &str) -> Vec<String> {
+    let table: toml::Table = toml::from_str(text).unwrap_or_default();
+    renamed_field_warnings(table.get("model").and_then(toml::Value::as_table))
 }
 
 /// A warning `w` (it starts with the variable's name) about the file `path` (text `text`),

@@ -544,7 +544,7 @@ fn a_standpipe_pressure_beyond_any_rig_rating_runs_with_a_warning() {
     // systems; through 1e-3 m2 it drops 0.55 MPa and nothing is said.
     let scenario = |area: f64| {
         format!(
-            "name = \"x\"\nduration = 0.02\n[model.friction]\nmodel = \"static\"\n[model.fluid]\npump_rate = 0.03\nbit_nozzle_area = {area}\n[hook]\nprofile = \"still\"\n"
+            "name = \"x\"\nduration = 0.02\n[model.friction]\nfriction_model = \"static\"\n[model.fluid]\npump_rate = 0.03\nbit_nozzle_area = {area}\n[hook]\nprofile = \"still\"\n"
         )
     };
     let bit_drop = 1100.0 * 0.03f64.powi(2) / (2.0 * 0.95f64.powi(2) * 1e-8);

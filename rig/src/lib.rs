@@ -27,6 +27,7 @@ use dynamic_torque_drag::config::ModelConfig;
 use dynamic_torque_drag::error::{Error, Result};
 use dynamic_torque_drag::scenario::{
     TOP_DRIVE_RPM, check_timing, default_output_step, locate, located_warning, read_toml,
+    renamed_warnings,
 };
 use dynamic_torque_drag::solver::{Simulation, StepInput};
 
@@ -361,6 +362,7 @@ impl RigFile {
         let s = &file.scenario;
         let mut warnings = s.model.check_ranges()?;
         warnings.extend(s.drawworks.validate().map_err(drawworks_error)?);
+        warnings.extend(renamed_warnings(&text));
         file.warnings = warnings
             .into_iter()
             .map(|w| located_warning(path, &text, w))
