@@ -44,3 +44,9 @@ if [ "$(.venv/bin/python -c 'import dtd; print(dtd.__file__)' 2>/dev/null)" != "
   .venv/bin/pip uninstall -q -y dtd-studies >/dev/null 2>&1 || true
   .venv/bin/pip install -q --no-deps --no-build-isolation -e python
 fi
+
+# GNU Octave is needed only to regenerate docs/data/aarsnes_shor_well_b.csv from the
+# authors' code (scripts/aarsnes_shor_reference.sh); no test runs it. Said, not installed.
+if ! command -v octave-cli >/dev/null 2>&1; then
+  echo "setup: optional: apt-get install octave, for scripts/aarsnes_shor_reference.sh" >&2
+fi

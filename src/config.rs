@@ -251,6 +251,36 @@ impl ModelConfig {
                 ));
             }
         }
+        check_internal_damping(self.rotation.internal_damping, dt, mesh)?;
         Ok(sim)
     }
+}
+
+/// Refuses a Kelvin-Voigt retardation time `eta` [s] the explicit scheme cannot step at
+/// `dt`. The torsional chain's highest angular frequency is at most
+/// Ω = max over nodes of sqrt(2 (k_{i−1} + k_i) / I_i) (Gershgorin; 2 c_t / Δs for a uniform
+/// string), its damping ratio there ζ = η Ω / 2, and the central difference with the
+/// damping taken at the half step is stable for Ω Δt ≤ 2 (sqrt(1 + ζ²) − ζ).
+fn check_internal_damping(eta: f64, dt: f64, mesh: &Mesh) -> Result<()> {
+    if eta == 0.0 {
+        return Ok(());
+    }
+    let k = &mesh.seg_torsional_stiffness;
+    let n = k.len();
+    for (i, inverse) in mesh.node_inverse_inertia.iter().enumerate() {
+        let around = if i > 0 { k[i - 1] } else { 0.0 } + if i < n { k[i] } else { 0.0 };
+        let omega = (2.0 * around * inverse).sqrt();
+        let zeta = 0.5 * eta * omega;
+        let largest = 2.0 * ((1.0 + zeta * zeta).sqrt() - zeta) / omega;
+        if dt > largest {
+            return Err(Error::param(
+                "internal_damping",
+                eta,
+                &format!(
+                    "is too large for the time step {dt:e} s: node {i} would need a step of at most {largest:e} s (the explicit scheme: Omega dt <= 2 (sqrt(1 + zeta^2) - zeta))"
+                ),
+            ));
+        }
+    }
+    Ok(())
 }

@@ -111,7 +111,7 @@ impl Default for Fluid {
             annulus_back_pressure: 0.0,
             hole_diameter: 8.5 * INCH_M,
             pipe_drag_coefficient: 0.0,
-            mud_damping_scale: 0.0,
+            mud_damping_scale: 1.0,
             bit_nozzle_area: 0.0,
         }
     }

@@ -225,3 +225,74 @@ fn well_a_first_torsional_mode_is_their_0_22_hz() {
         "first mode {frequency} Hz"
     );
 }
+
+// Compared with: the closed-form decay of a damped rod. A uniform rod with a viscous moment
+// c ω per length (here the mud's laminar Couette drag, scaled up tenfold to decay within
+// the test) has every mode decaying at c / (2 ρJ): its free oscillation's log decrement
+// over a period T is c T / (2 ρJ). The frictionless vertical string, its top held at a
+// constant speed after a smooth ramp, swings about that speed at its first mode.
+#[test]
+fn mud_damping_decays_the_first_torsional_mode_at_the_closed_form_log_decrement() {
+    let mut c = common::frictionless(common::vertical(1000.0));
+    c.fluid.mud_damping_scale = 10.0;
+    let pipe = c.string.sections[0].clone();
+    let damping = c.fluid.couette_damping(pipe.od).1;
+    let rate = damping / (2.0 * pipe.polar_inertia_per_length());
+    let mut sim = common::build(&c, 0.0);
+    let omega = 1.0;
+    // The swing's peaks (largest |ω_bit − ω| between zero crossings) and the crossings.
+    let (mut peaks, mut crossings, mut largest, mut previous) = (Vec::new(), Vec::new(), 0.0, 0.0);
+    common::run_turning(
+        &mut sim,
+        20.0,
+        0.002,
+        |_| 0.0,
+        // A half-cosine ramp over about a period: the first mode, little of the others.
+        |t| omega * 0.5 * (1.0 - (std::f64::consts::PI * t.min(1.0)).cos()),
+        |s| {
+            let o = s.outputs();
+            let x: f64 = o.bit_rotary_speed - omega;
+            if o.time > 2.0 {
+                if previous < 0.0 && x >= 0.0 {
+                    crossings.push(o.time);
+                    peaks.push(largest);
+                    largest = 0.0;
+                }
+                largest = f64::max(largest, x.abs());
+            }
+            previous = x;
+        },
+    );
+    let (peaks, n) = (&peaks[1..], crossings.len() - 1);
+    let period = (crossings[n] - crossings[0]) / n as f64;
+    let decrement = (peaks[0] / peaks[peaks.len() - 1]).ln() / (peaks.len() - 1) as f64;
+    let expected = rate * period;
+    assert!(
+        (decrement - expected).abs() < 0.01 * expected,
+        "log decrement {decrement} per period {period} s vs c T / (2 rho J) = {expected}"
+    );
+    // The formula itself, by hand for 5-in pipe in an 8.5-in hole at 20 cP: 4 pi mu r_p^2
+    // r_h^2 / (r_h^2 - r_p^2) = 1.550e-3 N.m.s/rad per m, 2 pi mu / ln(r_h / r_p) = 0.237.
+    let unscaled = dynamic_torque_drag::fluid::Fluid::default().couette_damping(pipe.od);
+    assert!(
+        (unscaled.0 - 0.2368).abs() < 1e-3 && (unscaled.1 - 1.550e-3).abs() < 1e-5,
+        "{unscaled:?}"
+    );
+}
+
+// Compared with: the stability limit of the central difference with Kelvin-Voigt damping,
+// Ω Δt ≤ 2 (sqrt(1 + ζ²) − ζ), ζ = η Ω / 2, Ω = 2 c_t / Δs: for the paper's pipe on 9 m
+// (Ω = 678 rad/s) at Δt = 2e-4 s it allows η up to about 12 ms, so the range's top,
+// 1e-2 s, runs; at Δt = 1.7e-3 s (near the CFL limit) it allows under 2 ms and refuses 1e-2 s.
+#[test]
+fn internal_damping_the_explicit_scheme_cannot_step_is_refused() {
+    let mut c = dynamic_torque_drag::ModelConfig::default();
+    c.rotation.internal_damping = 1e-2;
+    assert!(c.build(Path::new("."), 0.0).is_ok());
+    c.numerics.max_time_step = 1.7e-3;
+    let e = c.build(Path::new("."), 0.0).unwrap_err().to_string();
+    assert!(
+        e.contains("internal_damping") && e.contains("too large"),
+        "{e}"
+    );
+}

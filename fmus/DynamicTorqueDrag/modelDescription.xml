@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{ea219d57-7ef2-843c-86e9-db13ee39b9a0}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{47b85b44-3f90-8e60-bda8-f66df32e0fe9}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -251,7 +251,7 @@
       <Real unit="N.s/m2" min="0" max="10000" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mud_damping_scale" valueReference="138" causality="parameter" variability="fixed" initial="exact" description="Scale of the laminar Couette drag of the mud (plastic viscosity) on the moving and turning pipe, on with the fluid: 1 = the formula (2 pi PV / ln(r_h/r_p) axially, 4 pi PV r_p2 r_h2 / (r_h2 - r_p2) in rotation; 0.24 N.s/m2 and 1.6e-3 N.m.s/rad per m for 5-in pipe in an 8.5-in hole at 20 cP), 0 = none; at most 1000">
-      <Real unit="1" min="0" max="1000" start="0.0"/>
+      <Real unit="1" min="0" max="1000" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="bit_nozzle_area" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="Total flow area of the bit nozzles (0 = no bit pressure drop; bits have 2e-4 to 1.5e-3 m2, 0.3-2.3 in2); otherwise at least 2e-5 m2 (one 7/32-in nozzle, the smallest made) and at most 5e-3 m2 (six 1-1/4-in nozzles, beyond the largest bits)">
       <Real unit="m2" min="0" max="0.005" start="0.0"/>

@@ -77,7 +77,7 @@ def main():
             "drilling_60rpm": "scenarios/rotation/drilling_wob100_60rpm.toml",
             "trip_out": "scenarios/trip_out_trapezoidal.toml",
             "trip_out_60rpm": "scenarios/rotation/trip_out_rotating.toml",
-            "as_narrow": "scenarios/rotation/aarsnes_shor_well_b.toml",
+            "as_narrow": "scenarios/rotation/aarsnes_shor_well_b_default_friction.toml",
             "as_wide": "scenarios/rotation/aarsnes_shor_well_b_wide_band.toml",
         }
         s = {name: native.run(ROOT / path, tmp / name) for name, path in cases.items()}
@@ -120,7 +120,7 @@ def main():
 
     # Aarsnes & Shor well B.
     fig, ax = plt.subplots(2, 1, figsize=(10, 7.5), sharex=True)
-    for name, label in [("as_narrow", "band δ = 1e-4 m/s (ours)"), ("as_wide", "band 0.11 m/s (= their 1.5 rad/s)")]:
+    for name, label in [("as_narrow", "their well B, our default friction (Karnopp, δ = 1e-4 m/s)"), ("as_wide", "our string table and law, band 0.11 m/s (= their 1.5 rad/s)")]:
         plot_kilo(ax[0], s[name], "surface_torque", label=label)
         ax[1].plot(s[name]["time"], [x * RPM for x in s[name]["bit_rotary_speed"]], label=label)
     t_bo, f_ratio = 19.53e3, 0.65

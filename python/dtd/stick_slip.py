@@ -3,8 +3,8 @@ runs `dtd run` on copies of a scenario with other segment lengths and time steps
 measures the cycle (torque and bit-speed extremes, period, high-frequency content).
 
 Usage (after `cargo build --release --bins`):
-  .venv/bin/python scripts/stick_slip.py convergence SCENARIO [--from T] [--json OUT]
-  .venv/bin/python scripts/stick_slip.py compare
+  .venv/bin/python -m dtd.stick_slip convergence SCENARIO [--from T] [--json OUT]
+  .venv/bin/python -m dtd.stick_slip compare
 The second draws docs/figures/rotation_aarsnes_shor_comparison.png: our well B beside the
 authors' code (docs/data/aarsnes_shor_well_b.csv, see docs/data/README.md).
 """
@@ -19,14 +19,12 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
+from .figures import FIGURES, save  # noqa: E402 (first: matplotlib without a display)
 import matplotlib.pyplot as plt  # noqa: E402
-import dtd_cli  # noqa: E402
-from dtd_cli import ROOT  # noqa: E402
+from . import ROOT, native  # noqa: E402
 
 if os.environ.get("DTD"):  # another build of dtd, e.g. to measure before a change
-    dtd_cli.DTD = Path(os.environ["DTD"])
+    native.DTD = Path(os.environ["DTD"])
 RPM = 30.0 / math.pi
 REFERENCE = ROOT / "docs" / "data" / "aarsnes_shor_well_b.csv"
 
@@ -123,7 +121,7 @@ def convergence(scenario, start, out):
         for ds, dt in [(9.0, 2e-4), (9.0, 1e-4), (4.5, 2e-4), (2.25, 2e-4)]:
             copy = variant(scenario, ds, dt)
             try:
-                series = dtd_cli.run(copy, Path(tmp) / copy.stem)
+                series = native.run(copy, Path(tmp) / copy.stem)
             finally:
                 copy.unlink()
             rows[f"{ds:g} m, {dt:g} s"] = ours(series, start)
@@ -140,7 +138,7 @@ def compare(start):
     """Our well B (scenarios/rotation/aarsnes_shor_well_b.toml) beside theirs: the figure and
     both cycles."""
     with tempfile.TemporaryDirectory() as tmp:
-        s = dtd_cli.run(ROOT / "scenarios/rotation/aarsnes_shor_well_b.toml", Path(tmp) / "b")
+        s = native.run(ROOT / "scenarios/rotation/aarsnes_shor_well_b.toml", Path(tmp) / "b")
     d = np.genfromtxt(REFERENCE, delimiter=",", names=True, skip_header=3)
     fig, ax = plt.subplots(2, 1, figsize=(10, 7.5), sharex=True)
     ax[0].plot(d["time"], d["motor_torque"] / 1e3, label="Aarsnes & Shor's code (1000 cells, upwind)", color="k")
