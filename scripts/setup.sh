@@ -42,7 +42,9 @@ fi
 if [ "$(.venv/bin/python -c 'import dtd; print(dtd.__file__)' 2>/dev/null)" != "$PWD/python/dtd/__init__.py" ]; then
   echo "setup: installing the dtd Python package into .venv" >&2
   .venv/bin/pip uninstall -q -y dtd-studies >/dev/null 2>&1 || true
-  .venv/bin/pip install -q --no-deps --no-build-isolation -e python
+  # compat: python/ itself on sys.path (a .pth file), so the package wins over the Rust
+  # crate folder dtd/ that a run from the repository root would import as a namespace package.
+  .venv/bin/pip install -q --no-deps --no-build-isolation -e python --config-settings editable_mode=compat
 fi
 
 # GNU Octave is needed only to regenerate docs/data/aarsnes_shor_well_b.csv from the

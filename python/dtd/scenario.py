@@ -1,23 +1,20 @@
 """A `dtd run` scenario file (TOML, see README) read as FMU parameters: each field of
-`[model.*]` becomes the FMU parameter of the same name, except the few the FMU spells
-differently (below); angles in degrees become radians; file names resolve against the
-scenario's folder. A field the FMU has no parameter for is refused by name."""
+`[model.*]` becomes the FMU parameter of the same name (the model description says which
+exist); a field `X_deg` in degrees becomes `X` in radians; a one-section
+`[[model.string.sections]]` field `F` is the FMU's `pipe_F` where it has one; file names
+resolve against the scenario's folder. A field named before the scenario fields took their
+FMU names (`[model.friction] model`, `initial`, `[model.fluid] enabled`) still reads, as
+`dtd run` reads it, with a warning naming the FMU parameter, `T_F` or `F_T` of its table
+`T`. A field the FMU has no parameter for is refused by name."""
 
 import math
 import tomllib
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import witsml
 
-#: Scenario field -> FMU parameter, where the two differ, per `[model.*]` table.
-RENAMED = {
-    "friction": {"model": "friction_model", "initial": "initial_friction"},
-    "fluid": {"enabled": "fluid_enabled"},
-}
-#: A one-section `[[model.string.sections]]` -> FMU parameters (`length` is the string's,
-#: which reaches the surface).
-SECTION = {"od": "pipe_od", "id": "pipe_id", "linear_mass": "pipe_linear_mass"}
 FILES = {"survey_file", "string_file"}
 
 
@@ -86,9 +83,9 @@ def load(path, has_parameter):
             raise ScenarioError(f"{path}: [model.{table}] must be a table")
         for key, value in fields.items():
             if table == "string" and key == "sections":
-                named = _one_section(path, value)
+                named = _one_section(path, value, has_parameter)
             else:
-                named = [(key, RENAMED.get(table, {}).get(key, key), value)]
+                named = [(key, _renamed(path, table, key, fields, has_parameter), value)]
             for field_name, name, value in named:
                 if name.endswith("_deg"):
                     name, value = name[: -len("_deg")], math.radians(value)
@@ -100,10 +97,31 @@ def load(path, has_parameter):
     return Scenario(path, data.get("name", path.stem), parameters, data.get("hook", {}))
 
 
-def _one_section(path, sections):
+def _renamed(path, table, key, fields, has_parameter):
+    """The FMU parameter of field `key` of `[model.table]`: `key` itself, or for a field
+    named the old way the FMU's `table_key` or `key_table` (with a warning; refused if the
+    table also gives the new name)."""
+    if has_parameter(key) or key.endswith("_deg"):
+        return key
+    for new in (f"{table}_{key}", f"{key}_{table}"):
+        if has_parameter(new):
+            if new in fields:
+                raise ScenarioError(f"{path}: [model.{table}] gives both `{key}` and `{new}`: keep `{new}`")
+            warnings.warn(f"{path}: [model.{table}] `{key}` is deprecated: write `{new}`", FutureWarning, stacklevel=3)
+            return new
+    return key
+
+
+def _one_section(path, sections, has_parameter):
+    """(field, FMU parameter, value) of the one section (`length` is the string's, which
+    reaches the surface): field `F` is the FMU's `pipe_F` where it has one, else `F`."""
     if len(sections) != 1:
         raise ScenarioError(
             f"{path}: [[model.string.sections]]: the FMU takes one section as parameters; "
             "put several in a string table and give `string_file`"
         )
-    return [(f"sections.{k}", SECTION.get(k, k), v) for k, v in sections[0].items() if k not in ("name", "length")]
+    return [
+        (f"sections.{k}", f"pipe_{k}" if has_parameter(f"pipe_{k}") else k, v)
+        for k, v in sections[0].items()
+        if k not in ("name", "length")
+    ]

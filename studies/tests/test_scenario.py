@@ -84,3 +84,26 @@ def test_bit_depth_in_a_survey_well_hangs_the_string_by_its_weight(tmp_path, mod
     for operation in loads.OPERATIONS:
         case = loads.static_case(model, s, 1200.0, operation, {"mu_dynamic": 0.3})
         assert model.initial_hook_load(case) == pytest.approx(29.05 * 9.81 * 1200.0, rel=1e-9)
+
+
+def test_fields_named_the_old_way_read_with_a_warning_naming_the_fmu_parameter(tmp_path, repo, model):
+    # The FMU names come from the model description: an old field F of [model.T] is the
+    # FMU's T_F or F_T (model -> friction_model, initial -> initial_friction, enabled ->
+    # fluid_enabled), read as `dtd run` reads it; giving both is refused.
+    new = (repo / PAPER).read_text()
+    old = new.replace("friction_model =", "model =").replace("initial_friction =", "initial =").replace("fluid_enabled =", "enabled =")
+    assert old != new
+    path = tmp_path / "old.toml"
+    path.write_text(old)
+    with pytest.warns(FutureWarning) as warned:
+        loaded = scenario.load(path, model.has)
+    assert loaded.parameters == scenario.load(repo / PAPER, model.has).parameters
+    said = sorted(str(w.message) for w in warned)
+    assert said == [
+        f"{path}: [model.fluid] `enabled` is deprecated: write `fluid_enabled`",
+        f"{path}: [model.friction] `initial` is deprecated: write `initial_friction`",
+        f"{path}: [model.friction] `model` is deprecated: write `friction_model`",
+    ]
+    path.write_text('[model.friction]\nmodel = "static"\nfriction_model = "rigid"\n')
+    with pytest.raises(scenario.ScenarioError, match=r"\[model.friction\] gives both `model` and `friction_model`"):
+        scenario.load(path, model.has)
