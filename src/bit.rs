@@ -33,7 +33,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result, number, require_non_negative, require_positive};
+use crate::error::{Error, Result, number};
 use model_kit::units::INCH_M;
 
 /// How the WOB arises.
@@ -113,21 +113,6 @@ impl BitConfig {
             wob_threshold: 60e3,
             ..BitConfig::default()
         }
-    }
-
-    /// Checks the numbers.
-    pub fn validate(&self) -> Result<()> {
-        require_non_negative("bottom_offset", self.bottom_offset)?;
-        require_positive("bit_diameter", self.bit_diameter)?;
-        require_positive("contact_stiffness", self.contact_stiffness)?;
-        require_non_negative("contact_damping", self.contact_damping)?;
-        require_positive("specific_energy", self.specific_energy)?;
-        require_non_negative("wob_threshold", self.wob_threshold)?;
-        require_positive("cutting_ratio", self.cutting_ratio)?;
-        require_non_negative("bit_friction", self.bit_friction)?;
-        require_non_negative("motor_speed", self.motor_speed)?;
-        require_non_negative("oscillator_force", self.oscillator_force)?;
-        require_positive("oscillator_frequency", self.oscillator_frequency)
     }
 
     /// Downward oscillating force on the string's bottom at time `t` [s] [N]:

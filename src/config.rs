@@ -195,9 +195,10 @@ impl ModelConfig {
     }
 
     /// Validates everything and builds the simulation at its initial static equilibrium.
+    /// Each parameter is range-checked once, by its declared range ([`Self::check_ranges`],
+    /// the rule the FMU's setters use); what follows checks only what no single range can
+    /// say (the mesh against the well, the time step against the CFL and drag limits).
     pub fn build(&self, base: &Path, initial_wob: f64) -> Result<Simulation> {
-        self.rotation.validate()?;
-        self.bit.validate()?;
         self.check_ranges()?;
         let mesh = self.mesh(base)?;
         let time_step = if self.numerics.automatic_time_step {

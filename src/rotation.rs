@@ -19,8 +19,6 @@ use std::collections::VecDeque;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Result, require_non_negative, require_positive};
-
 /// How the top of the string turns.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -83,21 +81,6 @@ impl Default for RotationConfig {
             set_point_filter_time: 0.0,
             severity_window: 10.0,
         }
-    }
-}
-
-impl RotationConfig {
-    /// Checks the numbers.
-    pub fn validate(&self) -> Result<()> {
-        require_non_negative("top_drive_inertia", self.top_drive_inertia)?;
-        require_non_negative("speed_loop_p_gain", self.speed_loop_p_gain)?;
-        require_non_negative("speed_loop_i_gain", self.speed_loop_i_gain)?;
-        require_positive("top_drive_torque_limit", self.top_drive_torque_limit)?;
-        require_non_negative("internal_damping", self.internal_damping)?;
-        require_non_negative("torsional_damping_rate", self.torsional_damping_rate)?;
-        require_non_negative("set_point_filter_time", self.set_point_filter_time)?;
-        require_positive("severity_window", self.severity_window)?;
-        require_non_negative("torsional_damping", self.torsional_damping)
     }
 }
 
