@@ -94,6 +94,13 @@ pub const HZ: Unit = Unit {
     display_units: &[],
 };
 
+/// Unit `1/s` (a rate).
+pub const PER_S: Unit = Unit {
+    name: "1/s",
+    base_unit: r#"s="-1""#,
+    display_units: &[],
+};
+
 /// Unit `rad/s`.
 pub const RAD_PER_S: Unit = Unit {
     name: "rad/s",

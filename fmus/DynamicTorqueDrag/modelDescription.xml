@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{47b85b44-3f90-8e60-bda8-f66df32e0fe9}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{c3eda413-0e71-844d-950b-195670a9afa7}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -30,6 +30,7 @@
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="1"/>
   </UnitDefinitions>
   <TypeDefinitions>

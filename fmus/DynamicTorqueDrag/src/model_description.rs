@@ -42,6 +42,7 @@ pub static DESCRIPTION: Description<Values> = Description {
         units::N_PER_M,
         units::N_S_PER_M,
         units::HZ,
+        units::PER_S,
         units::ONE,
     ],
     simple_types: &[
