@@ -191,6 +191,20 @@ impl<V: Default> Description<V> {
         self.enumerations.iter().find(|e| e.name == name)
     }
 
+    /// The units of Real variables that `<UnitDefinitions>` does not define (importers
+    /// such as fmpy refuse a model description that names an undefined unit).
+    pub fn undefined_units(&self) -> Vec<&'static str> {
+        let mut missing: Vec<&'static str> = self
+            .reals
+            .iter()
+            .map(|v| v.unit)
+            .filter(|u| !u.is_empty() && !self.units.iter().any(|d| d.name == *u))
+            .collect();
+        missing.sort_unstable();
+        missing.dedup();
+        missing
+    }
+
     /// The GUID: derived from everything else the model description says (a SHA-256
     /// of its XML with the GUID left empty, as an RFC 9562 version-8 UUID), so that a
     /// changed variable, range or description cannot keep an old GUID.

@@ -148,3 +148,12 @@ fn every_parameter_round_trips_its_default_and_impossible_values_are_refused() {
             .all(|v| v.set.is_none())
     );
 }
+
+#[test]
+fn every_real_variable_unit_is_defined() {
+    assert_eq!(
+        DESCRIPTION.undefined_units(),
+        Vec::<&str>::new(),
+        "units used by variables but missing from the Drawworks UnitDefinitions"
+    );
+}

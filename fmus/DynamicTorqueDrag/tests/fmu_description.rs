@@ -66,3 +66,12 @@ fn every_settable_variable_round_trips_its_default() {
             .all(|v| v.set.is_none())
     );
 }
+
+#[test]
+fn every_real_variable_unit_is_defined() {
+    assert_eq!(
+        DESCRIPTION.undefined_units(),
+        Vec::<&str>::new(),
+        "units used by variables but missing from the DynamicTorqueDrag UnitDefinitions"
+    );
+}

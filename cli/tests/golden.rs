@@ -1,6 +1,6 @@
 //! Nothing changes for a user (issue 19): every shipped scenario's `dtd run` (or, under
 //! `scenarios/rig/`, `dtd rig`) writes the same CSV files, byte for byte, as when
-//! `dtd/tests/golden/outputs.txt` was recorded, and both FMUs' model descriptions read the
+//! `cli/tests/golden/outputs.txt` was recorded, and both FMUs' model descriptions read the
 //! same but for their GUID. The record was taken before the code was restructured; a
 //! change of physics on purpose re-records it (`DTD_BLESS=1 cargo test --release -p dtd --test
 //! golden`) and says why in its commit.
@@ -20,7 +20,7 @@ fn root() -> &'static Path {
 
 /// The recorded outputs: one line per file, `<what> <bytes> <sha256>`.
 fn golden_path() -> PathBuf {
-    root().join("dtd/tests/golden/outputs.txt")
+    root().join("cli/tests/golden/outputs.txt")
 }
 
 /// The shipped scenarios, relative to the root, sorted: `(path, dtd command)`.
@@ -147,7 +147,7 @@ fn every_shipped_scenario_and_model_description_reads_as_recorded() {
         .collect();
     assert!(
         changed.is_empty() && gone.is_empty(),
-        "outputs differ from dtd/tests/golden/outputs.txt (a physics change on purpose re-records it: DTD_BLESS=1 cargo test --release -p dtd --test golden, and says why in the commit):\nnow:\n{}\nrecorded:\n{}",
+        "outputs differ from cli/tests/golden/outputs.txt (a physics change on purpose re-records it: DTD_BLESS=1 cargo test --release -p dtd --test golden, and says why in the commit):\nnow:\n{}\nrecorded:\n{}",
         changed.join("\n"),
         gone.join("\n")
     );
