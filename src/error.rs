@@ -84,6 +84,45 @@ pub enum Error {
         /// Its message.
         message: String,
     },
+    /// The hook would move faster than any drawworks within one step.
+    #[error(
+        "the hook moves {} m in a step of {} s ({} m/s), beyond the {bound} m/s of hook_velocity's range: a master's sliver of a step after a whole step's move, or a jump of hook_displacement; give the move a longer step",
+        .distance.show(), .step.show(), .speed.show()
+    )]
+    HookTooFast {
+        /// The hook's move over the step [m].
+        distance: f64,
+        /// The step [s].
+        step: f64,
+        /// The fastest hook speed over the step [m/s].
+        speed: f64,
+        /// [`crate::limits::MAX_HOOK_SPEED_M_S`].
+        bound: f64,
+    },
+    /// The solution left the bounds of any string that has not parted
+    /// ([`crate::solver::State::validate`]).
+    #[error("the solution left its bounds at t = {time} s: {message}")]
+    OutOfBounds {
+        /// Simulation time [s].
+        time: f64,
+        /// Which value, where.
+        message: String,
+    },
+    /// An input's rate over the step takes it beyond its range.
+    #[error(
+        "`{name}` reaches {} at the end of the step of {} s (its derivative over the step), beyond ±{}",
+        .value.show(), .step.show(), .bound.show()
+    )]
+    InputLeavesRange {
+        /// Input name.
+        name: &'static str,
+        /// Its value at the step's end.
+        value: f64,
+        /// The step [s].
+        step: f64,
+        /// The range's bound (either way).
+        bound: f64,
+    },
     /// The solution became non-finite (should not happen inside the stability limit).
     #[error("the solution became non-finite at t = {time} s (node {node})")]
     NonFinite {

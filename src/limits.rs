@@ -98,6 +98,23 @@ pub const MAX_TOP_DRIVE_RPM: f64 = 1000.0;
 /// Largest torque on bit either way [N·m]: bits take at most some 50 kN·m.
 pub const MAX_TORQUE_ON_BIT_N_M: f64 = 1e6;
 
+/// Largest node displacement and hole-bottom position of a model state [m, either way]:
+/// the hook moves within the deepest well and the string cannot stretch to twice its
+/// length. A step that leaves this or the two bounds below fails (the model cannot go on)
+/// and a stored state beyond them is refused, so every state a step reaches restores.
+pub const MAX_STATE_DISPLACEMENT_M: f64 = 2.0 * MAX_MEASURED_DEPTH_M;
+
+/// Largest node velocity of a model state [m/s]: a steel string at yield moves at about
+/// σ_y/(ρ c) = 724 MPa / (7850 kg/m³ × 5100 m/s) = 18 m/s; 1000 m/s is no state of a
+/// string that has not parted.
+pub const MAX_STATE_NODE_SPEED_M_S: f64 = 1_000.0;
+
+/// Largest node rotary speed of a model state [rad/s]: a hundred times the top drive's
+/// range (1000 rpm, 105 rad/s), beyond any stick-slip's peak (about three times the top's)
+/// and beyond the whirl of a free bit under the largest torque on bit (1e6 N·m over the
+/// impedance of 5-in pipe, some 300 N·m·s/rad: 3300 rad/s).
+pub const MAX_STATE_ROTARY_SPEED_RAD_S: f64 = 1e4;
+
 /// Most output samples of a scenario run (duration / output_step): 80 bytes each, so
 /// 80 MB of time series, e.g. 2.8 h at 0.01 s.
 pub const MAX_OUTPUT_SAMPLES: usize = 1_000_000;

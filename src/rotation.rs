@@ -162,9 +162,24 @@ struct SpeedBin {
     angle: f64,
     /// Time the bit stood still [s].
     still: f64,
-    /// Smallest and largest speed [rad/s].
+    /// Smallest and largest speed [rad/s]; an empty bin's ±∞ are `null` in a serialized
+    /// state (JSON has no infinity) and read back as them.
+    #[serde(deserialize_with = "null_as_infinity")]
     min: f64,
+    #[serde(deserialize_with = "null_as_negative_infinity")]
     max: f64,
+}
+
+/// +∞ where a serialized state has `null`.
+fn null_as_infinity<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
+}
+
+/// −∞ where a serialized state has `null`.
+fn null_as_negative_infinity<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> std::result::Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NEG_INFINITY))
 }
 
 impl SpeedBin {

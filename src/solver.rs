@@ -25,6 +25,7 @@ use crate::friction::{
 };
 use crate::integrity::{Buckling, NodeLimits, node_limits};
 use crate::kernel::{self, Kernel, Scratch};
+use crate::limits::{MAX_HOOK_SPEED_M_S, MAX_TOP_DRIVE_RPM, MAX_TORQUE_ON_BIT_N_M, MAX_WOB_N};
 use crate::mesh::Mesh;
 use crate::models::{rigid_string_forces, rigid_string_forces_with, rigid_string_torques};
 use crate::rotation::{
@@ -153,6 +154,86 @@ pub struct State {
     /// The bit's rotary speed over the last `severity_window` seconds.
     #[serde(default)]
     pub bit_window: BitSpeedWindow,
+}
+
+impl State {
+    /// Refuses a state no simulation reaches: arrays of different lengths or fewer than two
+    /// nodes, a non-finite value, a displacement, velocity, rotary speed or pump rate
+    /// beyond [`crate::limits`] (a stored state read back, fmi2DeSerializeFMUstate; a step
+    /// that reaches one fails).
+    pub fn validate(&self) -> std::result::Result<(), String> {
+        use model_kit::Bounded;
+
+        use crate::limits::{
+            MAX_PUMP_RATE_M3_S, MAX_STATE_DISPLACEMENT_M, MAX_STATE_NODE_SPEED_M_S,
+            MAX_STATE_ROTARY_SPEED_RAD_S,
+        };
+        let nodes = self.displacement.len();
+        let lengths = [
+            self.velocity.len(),
+            self.node_friction.len(),
+            self.friction_force.len(),
+            self.angle.len(),
+            self.rotary_speed.len(),
+            self.friction_moment.len(),
+        ];
+        if nodes < 2 || lengths.iter().any(|&l| l != nodes) {
+            return Err(format!(
+                "node arrays of {nodes} and {lengths:?} values: need equal lengths of 2 or more"
+            ));
+        }
+        let within = |name: &str, values: &[f64], bound: f64| match values
+            .iter()
+            .position(|x| x.is_nan() || x.abs() > bound)
+        {
+            Some(i) => Err(format!(
+                "{name}[{i}] = {}: beyond ±{}",
+                values[i].show(),
+                bound.show()
+            )),
+            None => Ok(()),
+        };
+        let (h, t) = (&self.hook, &self.top_drive);
+        let scalars = [
+            ("time", self.time),
+            ("hook acceleration", h.acceleration),
+            ("friction_direction", h.friction_direction),
+            ("wob", self.wob),
+            ("top drive set point", t.set_point),
+            ("top drive acceleration", t.acceleration),
+            ("top drive error integral", t.error_integral),
+            ("top drive motor torque", t.motor_torque),
+            ("torque_on_bit", self.torque_on_bit),
+            ("rop", self.rop),
+        ];
+        for (name, x) in scalars {
+            within(name, &[x], f64::MAX)?;
+        }
+        within("friction_force", &self.friction_force, f64::MAX)?;
+        within("friction_moment", &self.friction_moment, f64::MAX)?;
+        within("angle", &self.angle, f64::MAX)?;
+        within("displacement", &self.displacement, MAX_STATE_DISPLACEMENT_M)?;
+        within(
+            "hook and hole bottom displacement",
+            &[h.displacement, self.hole_bottom],
+            MAX_STATE_DISPLACEMENT_M,
+        )?;
+        within("velocity", &self.velocity, MAX_STATE_NODE_SPEED_M_S)?;
+        within("hook velocity", &[h.velocity], MAX_STATE_NODE_SPEED_M_S)?;
+        within(
+            "rotary_speed",
+            &self.rotary_speed,
+            MAX_STATE_ROTARY_SPEED_RAD_S,
+        )?;
+        within("top drive speed", &[t.speed], MAX_STATE_ROTARY_SPEED_RAD_S)?;
+        if !(0.0..=MAX_PUMP_RATE_M3_S).contains(&self.pump_rate) {
+            return Err(format!(
+                "pump_rate = {}: outside [0, {MAX_PUMP_RATE_M3_S}]",
+                self.pump_rate
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// Scalar results at the current time.
@@ -545,6 +626,30 @@ impl Simulation {
         };
         let curvature = input.hook_acceleration.unwrap_or(0.0);
         let hook_at = |tau: f64| origin + slope * tau + 0.5 * curvature * tau * tau;
+        // A hook motion faster than any drawworks within the step (a master's sliver of a
+        // last step after a whole step's move, say) is refused, not turned into a jerk.
+        let fastest = [(hook_at(h) - start) / h, slope, slope + curvature * h]
+            .into_iter()
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        // A given acceleration that changes the speed by more than its whole range within
+        // one internal step is no hook's either.
+        let jerk = curvature.abs() * h.max(self.dt_max);
+        if jerk > 2.0 * MAX_HOOK_SPEED_M_S {
+            return Err(Error::InputLeavesRange {
+                name: "hook speed change over one internal step (hook_acceleration)",
+                value: jerk,
+                step: h,
+                bound: 2.0 * MAX_HOOK_SPEED_M_S,
+            });
+        }
+        if fastest > MAX_HOOK_SPEED_M_S * (1.0 + 1e-9) {
+            return Err(Error::HookTooFast {
+                distance: hook_at(h) - start,
+                step: h,
+                speed: fastest,
+                bound: MAX_HOOK_SPEED_M_S,
+            });
+        }
         let wob_at = |tau: f64| input.wob + input.wob_rate * tau;
         let speed_start = self.state.top_drive.set_point;
         let (speed_origin, speed_slope) = match input.top_drive_acceleration {
@@ -553,15 +658,45 @@ impl Simulation {
         };
         let speed_at = |tau: f64| speed_origin + speed_slope * tau;
         let tob_at = |tau: f64| input.torque_on_bit + input.torque_on_bit_rate * tau;
+        // An input whose rate takes it beyond its range within the step is refused, as
+        // the value itself would be.
+        for (name, at_end, bound) in [
+            ("wob", wob_at(h), MAX_WOB_N),
+            (
+                "top_drive_speed",
+                speed_at(h),
+                MAX_TOP_DRIVE_RPM * std::f64::consts::PI / 30.0,
+            ),
+            ("torque_on_bit", tob_at(h), MAX_TORQUE_ON_BIT_N_M),
+            (
+                "top-drive speed change over one internal step (top_drive_acceleration)",
+                input
+                    .top_drive_acceleration
+                    .map_or(0.0, |a| a * h.max(self.dt_max)),
+                2.0 * MAX_TOP_DRIVE_RPM * std::f64::consts::PI / 30.0,
+            ),
+        ] {
+            if at_end.is_nan() || at_end.abs() > bound * (1.0 + 1e-9) {
+                return Err(Error::InputLeavesRange {
+                    name,
+                    value: at_end,
+                    step: h,
+                    bound,
+                });
+            }
+        }
         self.state.rotating |= [speed_at(0.0), speed_at(h), tob_at(0.0), tob_at(h)]
             .iter()
             .any(|x| *x != 0.0);
 
         let end = hook_at(h);
         let velocity = slope + curvature * h;
+        // The hook's acceleration from its velocities is resolved over no less than one
+        // internal step: a master's sliver of a step after a change of the hook's speed
+        // (1e-300 s) made it Δv / h, and the hook load -m Δv / h (-1e302 N) (issue 25).
         let acceleration = input
             .hook_acceleration
-            .unwrap_or((velocity - self.state.hook.velocity) / h);
+            .unwrap_or((velocity - self.state.hook.velocity) / h.max(self.dt_max));
         if (end - start).abs() > HOOK_AT_REST_M {
             self.state.hook.friction_direction = -(end - start).signum();
         }
@@ -645,11 +780,16 @@ impl Simulation {
                 }
             }
         }
+        // As the hook's: an acceleration from values over no less than one internal step.
+        let top_acceleration = match input.top_drive_acceleration {
+            Some(a) => a,
+            None => (speed_at(h) - speed_start) / h.max(self.dt_max),
+        };
         let top_drive = &mut self.state.top_drive;
         top_drive.set_point = speed_at(h);
         if kinematic_top {
             top_drive.speed = speed_at(h);
-            top_drive.acceleration = speed_slope;
+            top_drive.acceleration = top_acceleration;
         }
         if matches!(
             self.friction.model,
@@ -672,6 +812,12 @@ impl Simulation {
                 node,
             });
         }
+        self.state
+            .validate()
+            .map_err(|message| Error::OutOfBounds {
+                time: self.state.time,
+                message,
+            })?;
         Ok(())
     }
 

@@ -245,8 +245,10 @@ fn bench_case(
             duration,
             output_step: 0.01,
             model: config.clone(),
+            // The paper's 10 m over 20 s; a shorter run a shorter trip at the same speeds
+            // (a whole trip in 0.1 s would move the hook at 270 m/s, which is refused).
             hook: HookProfile::Trapezoidal {
-                distance: -10.0,
+                distance: -10.0 * 20.0f64.min(duration / 2.0) / 20.0,
                 start: 5.0f64.min(duration / 4.0),
                 duration: 20.0f64.min(duration / 2.0),
                 ramp_time: 2.0f64.min(duration / 8.0),

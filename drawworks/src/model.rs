@@ -168,6 +168,41 @@ pub struct State {
     pub hook_speed_command: f64,
 }
 
+impl State {
+    /// Refuses a state no drawworks reaches: a non-finite value, a negative time, a sheave
+    /// friction state outside [-1, 1].
+    pub fn validate(&self) -> Result<()> {
+        let values = [
+            self.time,
+            self.block_displacement,
+            self.block_velocity,
+            self.line_spooled,
+            self.drum_speed,
+            self.initial_stretch,
+            self.speed_integral,
+            self.motor_torque,
+            self.motor_power,
+            self.brake_torque,
+            self.sheave_friction,
+            self.filtered_hook_load,
+            self.tare,
+            self.tare_candidate,
+            self.tare_clock,
+            self.wob_integral,
+            self.hook_speed_command,
+        ];
+        if values.iter().any(|v| !v.is_finite())
+            || self.time < 0.0
+            || self.sheave_friction.abs() > 1.0
+        {
+            return Err(Error::InvalidState(format!(
+                "every value must be finite, the time >= 0 and the sheave friction in [-1, 1]: {self:?}"
+            )));
+        }
+        Ok(())
+    }
+}
+
 /// A running drawworks with its hoisting system.
 #[derive(Debug, Clone)]
 pub struct Drawworks {
@@ -313,33 +348,7 @@ impl Drawworks {
 
     /// Restores a state taken from a drawworks with the same parameters.
     pub fn set_state(&mut self, state: State) -> Result<()> {
-        let values = [
-            state.time,
-            state.block_displacement,
-            state.block_velocity,
-            state.line_spooled,
-            state.drum_speed,
-            state.initial_stretch,
-            state.speed_integral,
-            state.motor_torque,
-            state.motor_power,
-            state.brake_torque,
-            state.sheave_friction,
-            state.filtered_hook_load,
-            state.tare,
-            state.tare_candidate,
-            state.tare_clock,
-            state.wob_integral,
-            state.hook_speed_command,
-        ];
-        if values.iter().any(|v| !v.is_finite())
-            || state.time < 0.0
-            || state.sheave_friction.abs() > 1.0
-        {
-            return Err(Error::InvalidState(format!(
-                "every value must be finite, the time >= 0 and the sheave friction in [-1, 1]: {state:?}"
-            )));
-        }
+        state.validate()?;
         self.state = state;
         self.refresh();
         Ok(())

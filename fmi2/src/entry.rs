@@ -5,14 +5,15 @@
 //! panic crosses the C boundary, and a panic is logged, not printed) and maps the result
 //! to an `fmi2Status`; every refusal is logged as `"fmi2X: ..."` through the importer's
 //! logger. Nothing global but the panic hook (installed once, silent only inside our
-//! calls): an instance is a heap object owned by the importer, usable from any thread, and
+//! calls) and the registry of the FMU states handed out ([`STATES`]): an instance is a heap object owned by the importer, usable from any thread, and
 //! the memory-management callbacks are never called.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
 use std::cell::Cell;
+use std::collections::BTreeMap;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, PanicHookInfo, catch_unwind};
-use std::sync::Once;
+use std::sync::{Mutex, MutexGuard, Once, PoisonError};
 
 use crate::model::Model;
 use crate::resources::resource_folder;
@@ -250,7 +251,10 @@ pub unsafe fn fmi2FreeInstance<M: Model>(c: fmi2Component) {
     if !c.is_null() {
         // SAFETY: created by Box::into_raw in fmi2Instantiate, freed once.
         // A panic while dropping cannot be logged: the logger went with the instance.
-        let _ = guarded(|| drop(unsafe { Box::from_raw(c as *mut Slave<M>) }));
+        let _ = guarded(|| {
+            free_states_of::<M>(c);
+            drop(unsafe { Box::from_raw(c as *mut Slave<M>) })
+        });
     }
 }
 
@@ -273,11 +277,12 @@ pub unsafe fn fmi2SetupExperiment<M: Model>(
     _toleranceDefined: fmi2Boolean,
     _tolerance: fmi2Real,
     startTime: fmi2Real,
-    _stopTimeDefined: fmi2Boolean,
-    _stopTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetupExperiment", |i| {
-        i.setup_experiment(startTime).map(|_| Status::Ok)
+        let stop = (stopTimeDefined != 0).then_some(stopTime);
+        i.setup_experiment(startTime, stop).map(|_| Status::Ok)
     })
 }
 
@@ -440,20 +445,86 @@ pub unsafe fn fmi2SetString<M: Model>(
     })
 }
 
+/// The FMU states this library handed out and has not freed: address → (identifier of
+/// the model whose [`Snapshot`] it is, the instance that took it). A state is read only when
+/// it is here under the calling instance's model, so a pointer of another FMU (a mistake
+/// FMI 2.0 leaves undefined), a freed state or garbage is refused, never dereferenced.
+static STATES: Mutex<BTreeMap<usize, (&'static str, usize)>> = Mutex::new(BTreeMap::new());
+
+fn states() -> MutexGuard<'static, BTreeMap<usize, (&'static str, usize)>> {
+    STATES.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// The snapshot behind `state` when it is one of model `M`'s.
+unsafe fn our_state<'a, M: Model>(
+    state: fmi2FMUstate,
+) -> Result<&'a mut Snapshot<M::Snapshot>, Refusal> {
+    if state.is_null() {
+        return Err(null_refusal("FMUstate"));
+    }
+    match states().get(&(state as usize)) {
+        // SAFETY: registered by `register::<M>` as a live Box of this type.
+        Some((model, _)) if *model == M::description().model_identifier => {
+            Ok(unsafe { &mut *(state as *mut Snapshot<M::Snapshot>) })
+        }
+        Some((model, _)) => Err((
+            Status::Error,
+            format!(
+                "an FMUstate of another FMU, `{model}`, not of this FMU `{}`",
+                M::description().model_identifier,
+            ),
+        )),
+        None => Err((
+            Status::Error,
+            "not an FMUstate of this FMU: never returned by fmi2GetFMUstate or fmi2DeSerializeFMUstate, or already freed".into(),
+        )),
+    }
+}
+
+/// A new FMU state of instance `c`, registered.
+fn register<M: Model>(c: fmi2Component, snapshot: Snapshot<M::Snapshot>) -> fmi2FMUstate {
+    let state = Box::into_raw(Box::new(snapshot));
+    states().insert(
+        state as usize,
+        (M::description().model_identifier, c as usize),
+    );
+    state as fmi2FMUstate
+}
+
+/// Frees the registered state `state` of model `M`.
+unsafe fn unregister<M: Model>(state: fmi2FMUstate) {
+    states().remove(&(state as usize));
+    // SAFETY: a Box made by `register::<M>`, now out of the registry: freed once.
+    drop(unsafe { Box::from_raw(state as *mut Snapshot<M::Snapshot>) });
+}
+
+/// Frees the states instance `c` took that its importer did not free (fmi2FreeInstance
+/// frees all memory the instance allocated, FMI 2.0 §2.1.5).
+fn free_states_of<M: Model>(c: fmi2Component) {
+    let model = M::description().model_identifier;
+    let owned: Vec<usize> = states()
+        .iter()
+        .filter(|(_, (m, owner))| *m == model && *owner == c as usize)
+        .map(|(state, _)| *state)
+        .collect();
+    for state in owned {
+        // SAFETY: registered under this model's identifier.
+        unsafe { unregister::<M>(state as fmi2FMUstate) };
+    }
+}
+
 /// The body of `fmi2GetFMUstate`.
 pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, "fmi2GetFMUstate", |i| {
-        if state.is_null() {
-            return Err(null_refusal("FMUstate"));
-        }
+        // SAFETY: a slot the importer owns, holding NULL or a state of ours that may be
+        // overwritten in place (FMI 2.0 §2.1.8).
+        let slot = unsafe { state.as_mut() }.ok_or_else(|| null_refusal("FMUstate"))?;
         let snapshot = i.snapshot()?;
-        // SAFETY: `state` points to a slot the importer owns; a non-NULL value in it is a
-        // snapshot of ours that may be overwritten in place (FMI 2.0 §2.1.8).
-        unsafe {
-            match ((*state) as *mut Snapshot<M::Snapshot>).as_mut() {
-                Some(existing) => *existing = snapshot,
-                None => *state = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate,
-            }
+        if slot.is_null() {
+            *slot = register::<M>(c, snapshot);
+        } else {
+            // SAFETY: checked against the registry.
+            *unsafe { our_state::<M>(*slot) }? = snapshot;
         }
         Ok(Status::Ok)
     })
@@ -462,9 +533,8 @@ pub unsafe fn fmi2GetFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUsta
 /// The body of `fmi2SetFMUstate`.
 pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetFMUstate", |i| {
-        // SAFETY: a snapshot created by fmi2GetFMUstate or fmi2DeSerializeFMUstate.
-        let snapshot = unsafe { (state as *const Snapshot<M::Snapshot>).as_ref() }
-            .ok_or_else(|| null_refusal("FMUstate"))?;
+        // SAFETY: checked against the registry.
+        let snapshot = unsafe { our_state::<M>(state) }?;
         i.restore(snapshot).map(|_| Status::Ok)
     })
 }
@@ -472,22 +542,19 @@ pub unsafe fn fmi2SetFMUstate<M: Model>(c: fmi2Component, state: fmi2FMUstate) -
 /// The body of `fmi2FreeFMUstate`.
 pub unsafe fn fmi2FreeFMUstate<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, "fmi2FreeFMUstate", |_| {
-        if !state.is_null() {
-            // SAFETY: a snapshot of ours (or NULL); the slot is cleared after freeing.
+        // SAFETY: a slot the importer owns (or NULL); cleared after freeing.
+        if let Some(slot) = unsafe { state.as_mut() }
+            && !slot.is_null()
+        {
+            // SAFETY: checked against the registry, then freed once.
             unsafe {
-                if !(*state).is_null() {
-                    drop(Box::from_raw((*state) as *mut Snapshot<M::Snapshot>));
-                    *state = std::ptr::null_mut();
-                }
+                our_state::<M>(*slot)?;
+                unregister::<M>(*slot);
             }
+            *slot = std::ptr::null_mut();
         }
         Ok(Status::Ok)
     })
-}
-
-fn serialize<S: serde::Serialize>(snapshot: &S) -> Result<Vec<u8>, Refusal> {
-    serde_json::to_vec(snapshot)
-        .map_err(|e| (Status::Error, format!("cannot serialize the state: {e}")))
 }
 
 /// The body of `fmi2SerializedFMUstateSize`.
@@ -497,11 +564,10 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Model>(
     size: *mut usize,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SerializedFMUstateSize", |_| {
-        // SAFETY: a snapshot of ours, and a slot for the size.
-        let snapshot = unsafe { (state as *const Snapshot<M::Snapshot>).as_ref() }
-            .ok_or_else(|| null_refusal("FMUstate"))?;
+        // SAFETY: checked against the registry; a slot for the size.
+        let snapshot = unsafe { our_state::<M>(state) }?;
         let size = unsafe { size.as_mut() }.ok_or_else(|| null_refusal("size"))?;
-        *size = serialize(snapshot)?.len();
+        *size = snapshot.to_bytes().map_err(|e| (Status::Error, e))?.len();
         Ok(Status::Ok)
     })
 }
@@ -514,10 +580,9 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     size: usize,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SerializeFMUstate", |_| {
-        // SAFETY: a snapshot of ours, and a buffer of `size` bytes.
-        let snapshot = unsafe { (state as *const Snapshot<M::Snapshot>).as_ref() }
-            .ok_or_else(|| null_refusal("FMUstate"))?;
-        let data = serialize(snapshot)?;
+        // SAFETY: checked against the registry; a buffer of `size` bytes.
+        let snapshot = unsafe { our_state::<M>(state) }?;
+        let data = snapshot.to_bytes().map_err(|e| (Status::Error, e))?;
         if data.len() > size {
             return Err((
                 Status::Error,
@@ -530,24 +595,21 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
     })
 }
 
-/// The body of `fmi2DeSerializeFMUstate`.
+/// The body of `fmi2DeSerializeFMUstate`: a state of this FMU (its tag) with values in
+/// range ([`Model::validate`]), else fmi2Error.
 pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     c: fmi2Component,
     bytes: *const fmi2Byte,
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with_instance::<M>(c, "fmi2DeSerializeFMUstate", |_| {
+    with_instance::<M>(c, "fmi2DeSerializeFMUstate", |i| {
         // SAFETY: `size` bytes from the importer, and a slot for the new state.
         let data = unsafe { slice(bytes as *const u8, size, "serializedState")? };
         let slot = unsafe { state.as_mut() }.ok_or_else(|| null_refusal("FMUstate"))?;
-        let snapshot: Snapshot<M::Snapshot> = serde_json::from_slice(data).map_err(|e| {
-            (
-                Status::Error,
-                format!("not a serialized state of this FMU: {e}"),
-            )
-        })?;
-        *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+        let snapshot = Snapshot::<M::Snapshot>::from_bytes::<M>(data, i.guid())
+            .map_err(|e| (Status::Error, e))?;
+        *slot = register::<M>(c, snapshot);
         Ok(Status::Ok)
     })
 }
@@ -738,6 +800,9 @@ mod tests {
             Ok(())
         }
         fn snapshot(&self) {}
+        fn validate(_: &()) -> Result<(), String> {
+            Ok(())
+        }
         fn restore(&mut self, _: &()) -> Result<(), String> {
             Ok(())
         }

@@ -78,6 +78,14 @@ pub trait Model: Sized + 'static {
         let _ = name;
     }
 
+    /// Whether the output `name` is computed only when read ([`Model::calculate_value`]):
+    /// such an output is checked for a finite value when read, the others after every
+    /// step too. The default: none.
+    fn on_demand(name: &str) -> bool {
+        let _ = name;
+        false
+    }
+
     /// fmi2DoStep: advances the model by `h` seconds with the inputs set.
     fn do_step(&mut self, h: f64) -> Result<(), StepError>;
 
@@ -91,6 +99,11 @@ pub trait Model: Sized + 'static {
     /// fmi2GetFMUstate.
     fn snapshot(&self) -> Self::Snapshot;
 
-    /// fmi2SetFMUstate.
+    /// Refuses a snapshot whose values no instance of this model reaches (non-finite, out
+    /// of range): checked when a state is deserialized and again when it is set, before
+    /// [`Model::restore`].
+    fn validate(snapshot: &Self::Snapshot) -> Result<(), String>;
+
+    /// fmi2SetFMUstate of a snapshot [`Model::validate`] accepted; a refusal changes nothing.
     fn restore(&mut self, snapshot: &Self::Snapshot) -> Result<(), String>;
 }

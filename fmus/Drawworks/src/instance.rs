@@ -7,7 +7,10 @@ use fmi2::{Description, StepError};
 use serde::{Deserialize, Serialize};
 
 use crate::model_description::DESCRIPTION;
-use drawworks::model::{Drawworks, State, StepInputs};
+use drawworks::model::{
+    Drawworks, HOOK_LOAD_RANGE_N, HOOK_SPEED_COMMAND_RANGE_M_S, State, StepInputs,
+    WOB_SETPOINT_RANGE_N,
+};
 use drawworks::variables::Values;
 
 /// What an instance can store and restore besides the time (fmi2GetFMUstate).
@@ -18,8 +21,67 @@ pub struct Snapshot {
     wob_setpoint: f64,
     brake_engaged: bool,
     string_in_slips: bool,
-    previous_hook_load: Option<(f64, f64)>,
+    hold: Hold,
     state: State,
+}
+
+/// Shortest time base of the hook load's extrapolation [s]: the slope is taken between
+/// values at least this far apart, so a master's sliver of a step (1e-12 s) cannot make
+/// it 1e10 times steeper. A tenth of the 1-10 ms steps masters take; with steps that
+/// long the slope is that of the last two values, as before.
+pub const MIN_HOLD_BASE_S: f64 = 1e-4;
+
+/// The first-order hold's history: hook loads the master set, each with the time since.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Hold {
+    /// The value the slope is taken from, at least [`MIN_HOLD_BASE_S`] old.
+    reference: Option<(f64, f64)>,
+    /// The value of the last step's start.
+    last: Option<(f64, f64)>,
+}
+
+impl Hold {
+    /// The slope of the hook load `load` set now [N/s], from the newest value at least
+    /// [`MIN_HOLD_BASE_S`] old (none: 0, the load held); the load extrapolated over the
+    /// step `h` stays within what the hook carries ([`HOOK_LOAD_RANGE_N`]).
+    fn rate(&mut self, load: f64, h: f64) -> f64 {
+        if let Some(last) = self.last
+            && last.1 >= MIN_HOLD_BASE_S
+        {
+            self.reference = Some(last);
+        }
+        let Some((before, age)) = self.reference else {
+            return 0.0;
+        };
+        let rate = (load - before) / age;
+        let end = load + rate * h;
+        let bounded = end.clamp(0.0, HOOK_LOAD_RANGE_N.max);
+        if bounded == end {
+            rate
+        } else {
+            (bounded - load) / h
+        }
+    }
+
+    /// After a step of `h` from the load `load`.
+    fn advance(&mut self, load: f64, h: f64) {
+        self.last = Some((load, 0.0));
+        for (_, age) in [&mut self.reference, &mut self.last].into_iter().flatten() {
+            *age += h;
+        }
+    }
+
+    /// Finite values and ages of at least 0.
+    fn validate(&self) -> Result<(), String> {
+        for (load, age) in [self.reference, self.last].into_iter().flatten() {
+            if !(load.is_finite() && age.is_finite() && age >= 0.0) {
+                return Err(format!(
+                    "hook load history ({load} N, {age} s ago): must be finite, the age >= 0"
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// One FMU instance.
@@ -28,8 +90,8 @@ pub struct Instance {
     drawworks: Option<Drawworks>,
     /// Rate of `hook_load` the master set for the next step (fmi2SetRealInputDerivatives).
     hook_load_rate: Option<f64>,
-    /// Hook load and step size of the last step taken: the first-order hold's history.
-    previous_hook_load: Option<(f64, f64)>,
+    /// The first-order hold's history.
+    hold: Hold,
 }
 
 impl Instance {
@@ -42,7 +104,7 @@ impl Instance {
             .map_err(|e| e.to_string())?;
         self.values.outputs = *drawworks.outputs();
         self.drawworks = Some(drawworks);
-        self.previous_hook_load = None;
+        self.hold = Hold::default();
         Ok(())
     }
 }
@@ -61,7 +123,7 @@ impl fmi2::Model for Instance {
             values: Values::default(),
             drawworks: None,
             hook_load_rate: None,
-            previous_hook_load: None,
+            hold: Hold::default(),
         }
     }
 
@@ -82,7 +144,8 @@ impl fmi2::Model for Instance {
         self.build()
     }
 
-    /// The rate of `hook_load` (order 1) over the next step.
+    /// The rate of `hook_load` (order 1) over the next step; the fmi2 crate has refused
+    /// orders below 1 and non-finite values.
     fn set_input_derivatives(
         &mut self,
         vrs: &[u32],
@@ -92,14 +155,14 @@ impl fmi2::Model for Instance {
         let mut rate = self.hook_load_rate;
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
             match (*vr, *order) {
-                (1, 1) if value.is_finite() => rate = Some(*value),
-                (1, 1) => return Err(format!("derivative {value} of hook_load: must be finite")),
-                (1, o) => {
+                (1, 1) => rate = Some(*value),
+                // The lever's rate: the speed loop sees the lever at the step start.
+                (2, 1) => {}
+                (1 | 2, o) => {
                     return Err(format!(
-                        "derivative order {o} of hook_load: only 1 is supported"
+                        "derivative order {o} of value reference {vr}: only 1 is supported"
                     ));
                 }
-                (2, _) => {} // the lever's rate: the speed loop sees the lever at the step start
                 (vr, _) => {
                     return Err(format!(
                         "value reference {vr} is not a continuous input (1, 2)"
@@ -114,15 +177,15 @@ impl fmi2::Model for Instance {
     /// Steps with the hook load following the rate the master set, else extrapolated
     /// from the last two values given (first-order hold): the load set at t_k answers the
     /// hook's motion up to t_k, and holding it over the step would make the drawworks see
-    /// it one step late (docs/rig.md §8). The first step holds it.
+    /// it one step late (docs/rig.md §8). The first step holds it; the slope's time base
+    /// is at least [`MIN_HOLD_BASE_S`] ([`Hold::rate`]).
     fn do_step(&mut self, h: f64) -> Result<(), StepError> {
         let v = &self.values;
-        let rate = self
-            .hook_load_rate
-            .unwrap_or(match self.previous_hook_load {
-                Some((load, step)) => (v.hook_load - load) / step,
-                None => 0.0,
-            });
+        let mut hold = self.hold;
+        let rate = match self.hook_load_rate {
+            Some(rate) => rate,
+            None => hold.rate(v.hook_load, h),
+        };
         let inputs = StepInputs {
             hook_load: v.hook_load,
             hook_load_rate: rate,
@@ -139,7 +202,8 @@ impl fmi2::Model for Instance {
         self.values.outputs = *drawworks.outputs();
         // An input derivative holds for one step only.
         self.hook_load_rate = None;
-        self.previous_hook_load = Some((inputs.hook_load, h));
+        hold.advance(inputs.hook_load, h);
+        self.hold = hold;
         Ok(())
     }
 
@@ -151,7 +215,7 @@ impl fmi2::Model for Instance {
             wob_setpoint: v.wob_setpoint,
             brake_engaged: v.brake_engaged,
             string_in_slips: v.string_in_slips,
-            previous_hook_load: self.previous_hook_load,
+            hold: self.hold,
             state: self
                 .drawworks
                 .as_ref()
@@ -161,8 +225,19 @@ impl fmi2::Model for Instance {
         }
     }
 
+    /// The drawworks state ([`State::validate`]), the inputs within their ranges and the
+    /// extrapolation history ([`Hold`]).
+    fn validate(snapshot: &Snapshot) -> Result<(), String> {
+        let s = snapshot;
+        HOOK_LOAD_RANGE_N.check("hook_load", &s.hook_load, "N")?;
+        HOOK_SPEED_COMMAND_RANGE_M_S.check("hook_speed_command", &s.hook_speed_command, "m/s")?;
+        WOB_SETPOINT_RANGE_N.check("wob_setpoint", &s.wob_setpoint, "N")?;
+        s.hold.validate()?;
+        s.state.validate().map_err(|e| e.to_string())
+    }
+
     fn restore(&mut self, snapshot: &Snapshot) -> Result<(), String> {
-        let drawworks = self.drawworks.as_mut().expect("built in StepComplete");
+        let drawworks = self.drawworks.as_mut().ok_or("the model was never built")?;
         drawworks
             .set_state(snapshot.state.clone())
             .map_err(|e| e.to_string())?;
@@ -172,7 +247,7 @@ impl fmi2::Model for Instance {
         self.values.wob_setpoint = snapshot.wob_setpoint;
         self.values.brake_engaged = snapshot.brake_engaged;
         self.values.string_in_slips = snapshot.string_in_slips;
-        self.previous_hook_load = snapshot.previous_hook_load;
+        self.hold = snapshot.hold;
         self.hook_load_rate = None;
         Ok(())
     }

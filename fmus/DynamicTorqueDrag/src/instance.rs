@@ -133,7 +133,8 @@ impl fmi2::Model for Instance {
         Ok(())
     }
 
-    /// Slope (order 1) or curvature (order 2) of an input over the next step.
+    /// Slope (order 1) or curvature (order 2) of an input over the next step; the fmi2
+    /// crate has refused orders below 1 and non-finite values.
     fn set_input_derivatives(
         &mut self,
         vrs: &[u32],
@@ -148,11 +149,6 @@ impl fmi2::Model for Instance {
             self.torque_on_bit_rate,
         );
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
-            if !value.is_finite() {
-                return Err(format!(
-                    "derivative {value} of value reference {vr}: must be finite"
-                ));
-            }
             match (*vr, *order) {
                 (1, 1) => staged.0 = Some(*value),
                 (1, 2) => staged.1 = Some(*value),
@@ -165,8 +161,11 @@ impl fmi2::Model for Instance {
                 (2 | TOP_DRIVE_SPEED_VR | TORQUE_ON_BIT_VR | PUMP_RATE_VR, 2)
                 | (PUMP_RATE_VR, 1) => {}
                 // The hook extrapolates with the velocity's value; its rate adds nothing.
-                (HOOK_VELOCITY_VR, _) => {}
-                (1 | 2 | TOP_DRIVE_SPEED_VR | TORQUE_ON_BIT_VR | PUMP_RATE_VR, o) => {
+                (HOOK_VELOCITY_VR, 1 | 2) => {}
+                (
+                    1 | 2 | HOOK_VELOCITY_VR | TOP_DRIVE_SPEED_VR | TORQUE_ON_BIT_VR | PUMP_RATE_VR,
+                    o,
+                ) => {
                     return Err(format!("derivative order {o}: only 1 and 2 are supported"));
                 }
                 (vr, _) => {
@@ -184,6 +183,10 @@ impl fmi2::Model for Instance {
             self.torque_on_bit_rate,
         ) = staged;
         Ok(())
+    }
+
+    fn on_demand(name: &str) -> bool {
+        LIMIT_OUTPUTS.contains(&name) || name == FRICTION_STATES
     }
 
     /// The string-limit outputs and the friction states of the published state, the first
@@ -233,11 +236,13 @@ impl fmi2::Model for Instance {
         // a non-finite state): the values read later on demand belong to the same state.
         self.publish();
         if let Err(e) = stepped {
-            return Err(if matches!(e, Error::NonFinite { .. }) {
-                StepError::Failed(e.to_string())
-            } else {
-                StepError::Refused(e.to_string())
-            });
+            return Err(
+                if matches!(e, Error::NonFinite { .. } | Error::OutOfBounds { .. }) {
+                    StepError::Failed(e.to_string())
+                } else {
+                    StepError::Refused(e.to_string())
+                },
+            );
         }
         self.clear_input_derivatives();
         self.watch_standpipe();
@@ -262,8 +267,41 @@ impl fmi2::Model for Instance {
         }
     }
 
+    /// The simulation state ([`State::validate`]) and the inputs within their ranges.
+    fn validate(snapshot: &Snapshot) -> Result<(), String> {
+        use fmi2::Bounded;
+
+        use dynamic_torque_drag::limits::{
+            MAX_HOOK_SPEED_M_S, MAX_MEASURED_DEPTH_M, MAX_TOP_DRIVE_RPM, MAX_TORQUE_ON_BIT_N_M,
+            MAX_WOB_N,
+        };
+        let s = snapshot;
+        let inputs = [
+            ("hook_offset", s.hook_offset, MAX_MEASURED_DEPTH_M),
+            (
+                "hook_displacement",
+                s.hook_displacement,
+                MAX_MEASURED_DEPTH_M,
+            ),
+            ("hook_velocity", s.hook_velocity, MAX_HOOK_SPEED_M_S),
+            ("wob", s.wob, MAX_WOB_N),
+            (
+                "top_drive_speed",
+                s.top_drive_speed,
+                MAX_TOP_DRIVE_RPM * std::f64::consts::PI / 30.0,
+            ),
+            ("torque_on_bit", s.torque_on_bit, MAX_TORQUE_ON_BIT_N_M),
+        ];
+        for (name, x, bound) in inputs {
+            if x.is_nan() || x.abs() > bound {
+                return Err(format!("{name} = {}: beyond ±{}", x.show(), bound.show()));
+            }
+        }
+        s.state.validate()
+    }
+
     fn restore(&mut self, snapshot: &Snapshot) -> Result<(), String> {
-        let sim = self.sim.as_mut().expect("built in StepComplete");
+        let sim = self.sim.as_mut().ok_or("the model was never built")?;
         sim.set_state(snapshot.state.clone())
             .map_err(|e| e.to_string())?;
         self.publish();

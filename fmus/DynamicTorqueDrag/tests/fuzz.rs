@@ -21,10 +21,12 @@
 
 #[path = "../../../tests/common/mod.rs"]
 mod common;
+#[path = "common/fmu.rs"]
+mod fmu;
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::{Cell, RefCell};
-use std::ffi::{CString, c_char, c_uint, c_void};
+use std::cell::Cell;
+use std::ffi::{CString, c_char};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
@@ -37,7 +39,6 @@ use dynamic_torque_drag::{Error, ModelConfig, StepInput, StringConfig};
 use dynamic_torque_drag_fmu::instance::Instance;
 use dynamic_torque_drag_fmu::model_description::DESCRIPTION;
 use fmi2::entry;
-use fmi2::types::{fmi2CallbackFunctions, fmi2CallbackLogger};
 
 /// Seed of the whole campaign.
 const SEED: u64 = 0x0D7D_2026_0014;
@@ -507,39 +508,8 @@ fn string_case(rng: &mut fastrand::Rng, dir: &Path) -> Result<Outcome, Finding> 
     )
 }
 
-// The FMU target talks to the exported C functions with the `fmi` crate's C logger, which
-// hands messages to the `log` facade: collected per thread.
-
-thread_local! {
-    static FMU_LOG: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
-}
-
-struct Collect;
-
-impl log::Log for Collect {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        FMU_LOG.with(|l| l.borrow_mut().push(record.args().to_string()));
-    }
-    fn flush(&self) {}
-}
-
-static COLLECT: Collect = Collect;
-static LOGGER_SET: std::sync::Once = std::sync::Once::new();
-
-fn c_logger() -> fmi2CallbackLogger {
-    type CrateLogger =
-        unsafe extern "C" fn(*mut c_void, *const c_char, c_uint, *const c_char, *const c_char, ...);
-    LOGGER_SET.call_once(|| {
-        log::set_logger(&COLLECT).unwrap();
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-    let handler = fmi::fmi2::binding::logger::callback_logger_handler as CrateLogger;
-    // SAFETY: the same C signature; fmi2Status is a C enum (c_uint in bindgen).
-    unsafe { std::mem::transmute::<CrateLogger, fmi2CallbackLogger>(handler) }
-}
+// The FMU target talks to the exported C functions with the `fmi` crate's C logger
+// ([`fmu::c_logger`]), whose messages are collected per thread.
 
 /// A file name for a string parameter: the resource files, other files, devices,
 /// folders, enormous and mangled names.
@@ -595,14 +565,8 @@ fn fmu_case(rng: &mut fastrand::Rng, dir: &Path) -> Result<Outcome, Finding> {
             show(&string)
         )
     };
-    FMU_LOG.with(|l| l.borrow_mut().clear());
-    let functions = fmi2CallbackFunctions {
-        logger: Some(c_logger()),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    fmu::take_log();
+    let functions = &fmu::FUNCTIONS.0;
     // The scratch folder's name needs no percent-encoding.
     let uri = CString::new(format!("file://{}", dir.display())).unwrap();
     let guid = CString::new(DESCRIPTION.guid()).unwrap();
@@ -620,7 +584,7 @@ fn fmu_case(rng: &mut fastrand::Rng, dir: &Path) -> Result<Outcome, Finding> {
             1,
             guid.as_ptr(),
             uri.as_ptr(),
-            &functions,
+            functions,
             0,
             0,
         );
@@ -669,7 +633,7 @@ fn fmu_case(rng: &mut fastrand::Rng, dir: &Path) -> Result<Outcome, Finding> {
         }
         entry::fmi2FreeInstance::<Instance>(c);
     }
-    let log = FMU_LOG.with(|l| l.borrow().join("\n"));
+    let log = fmu::take_log().join("\n");
     if log.contains("internal error") {
         return Err(format!("panic inside the FMU: {log}\n{}", describe()));
     }
