@@ -12,7 +12,7 @@ pub use model_kit::{Causality, Range, variables::find};
 use crate::bit::BitModel;
 use crate::config::ModelConfig;
 use crate::error::Error;
-use crate::friction::{FrictionModel, InitialFriction};
+use crate::friction::{Breakaway, FrictionModel, InitialFriction, NormalForce};
 use crate::limits::{
     APPARENT_DENSITY_KG_M3, MAX_ABS_AZIMUTH_DEG, MAX_CURVATURE_PER_M, MAX_HOOK_SPEED_M_S,
     MAX_LINEAR_MASS_KG_M, MAX_MEASURED_DEPTH_M, MAX_NOZZLE_AREA_M2, MAX_PIPE_OD_M,
@@ -855,6 +855,30 @@ pub const BIT_MODEL_ITEMS: &[(&str, &str)] = &[
     ),
 ];
 
+/// Enumeration type of `breakaway`.
+pub const BREAKAWAY_ITEMS: &[(&str, &str)] = &[
+    (
+        "karnopp",
+        "A node breaking free slides at mu_d N at once (Karnopp, Eq. 7)",
+    ),
+    (
+        "static_in_band",
+        "A node breaking free keeps mu_s N until it leaves the band (Aarsnes & Shor 2018); with a band of finite width the friction is velocity-weakening and strings stick and slip",
+    ),
+];
+
+/// Enumeration type of `normal_force`.
+pub const NORMAL_FORCE_ITEMS: &[(&str, &str)] = &[
+    (
+        "soft_string",
+        "Eq. 4: tension x curvature, weight and the centripetal term",
+    ),
+    (
+        "weight_only",
+        "The weight component normal to the pipe, q g sin(inclination), as Aarsnes & Shor 2018",
+    ),
+];
+
 const FRICTION_MODELS: [FrictionModel; 4] = [
     FrictionModel::Static,
     FrictionModel::Rigid,
@@ -869,6 +893,8 @@ const INITIAL_FRICTIONS: [InitialFriction; 3] = [
     InitialFriction::SlackOff,
 ];
 const BIT_MODELS: [BitModel; 2] = [BitModel::Prescribed, BitModel::OnBottom];
+const BREAKAWAYS: [Breakaway; 2] = [Breakaway::Karnopp, Breakaway::StaticInBand];
+const NORMAL_FORCES: [NormalForce; 2] = [NormalForce::SoftString, NormalForce::WeightOnly];
 
 fn item<T: Copy>(name: &str, items: &[T], x: i32) -> Result<T, String> {
     usize::try_from(x - 1)
@@ -933,6 +959,32 @@ const BIT_MODEL: Variable<i32> = Variable {
         Ok(())
     }),
 };
+const BREAKAWAY: Variable<i32> = Variable {
+    name: "breakaway",
+    vr: 204,
+    causality: Causality::Parameter,
+    unit: "Breakaway",
+    description: "Friction of a node breaking free inside the Karnopp band",
+    range: Some(Range::new(1, BREAKAWAYS.len() as i32)),
+    get: |v| index_of(&BREAKAWAYS, v.config.friction.breakaway),
+    set: Some(|v, x| {
+        v.config.friction.breakaway = item("breakaway", &BREAKAWAYS, x)?;
+        Ok(())
+    }),
+};
+const NORMAL_FORCE: Variable<i32> = Variable {
+    name: "normal_force",
+    vr: 205,
+    causality: Causality::Parameter,
+    unit: "NormalForce",
+    description: "Normal force of the wall friction",
+    range: Some(Range::new(1, NORMAL_FORCES.len() as i32)),
+    get: |v| index_of(&NORMAL_FORCES, v.config.friction.normal_force),
+    set: Some(|v, x| {
+        v.config.friction.normal_force = item("normal_force", &NORMAL_FORCES, x)?;
+        Ok(())
+    }),
+};
 
 /// Integer variables: the enumerations (`unit` holds the enumeration type name), then
 /// their Integer twins (`<name>_index`, the same value) for importers that ignore
@@ -942,6 +994,8 @@ pub static INTEGERS: &[Variable<i32>] = &[
     INITIAL_FRICTION,
     TOP_DRIVE_MODEL,
     BIT_MODEL,
+    BREAKAWAY,
+    NORMAL_FORCE,
     FRICTION_MODEL.integer_twin(
         "friction_model_index",
         210,
@@ -961,6 +1015,16 @@ pub static INTEGERS: &[Variable<i32>] = &[
         "bit_model_index",
         213,
         "bit_model as an Integer (1 prescribed, 2 on_bottom), for importers without Enumerations (OSP libcosim); one value with bit_model",
+    ),
+    BREAKAWAY.integer_twin(
+        "breakaway_index",
+        214,
+        "breakaway as an Integer (1 karnopp, 2 static_in_band), for importers without Enumerations (OSP libcosim); one value with breakaway",
+    ),
+    NORMAL_FORCE.integer_twin(
+        "normal_force_index",
+        215,
+        "normal_force as an Integer (1 soft_string, 2 weight_only), for importers without Enumerations (OSP libcosim); one value with normal_force",
     ),
 ];
 

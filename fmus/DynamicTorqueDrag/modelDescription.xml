@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{c3eda413-0e71-844d-950b-195670a9afa7}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{01dcdcca-86cc-87bb-8869-ca107af5be71}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -58,6 +58,14 @@
     <SimpleType name="BitModel"><Enumeration>
       <Item name="prescribed" value="1" description="The WOB is the wob input (negative: a pull on a stuck bit)"/>
       <Item name="on_bottom" value="2" description="The bit meets the hole bottom through the contact law; the WOB is an output and the bottom deepens at the drilling law's ROP"/>
+    </Enumeration></SimpleType>
+    <SimpleType name="Breakaway"><Enumeration>
+      <Item name="karnopp" value="1" description="A node breaking free slides at mu_d N at once (Karnopp, Eq. 7)"/>
+      <Item name="static_in_band" value="2" description="A node breaking free keeps mu_s N until it leaves the band (Aarsnes &amp; Shor 2018); with a band of finite width the friction is velocity-weakening and strings stick and slip"/>
+    </Enumeration></SimpleType>
+    <SimpleType name="NormalForce"><Enumeration>
+      <Item name="soft_string" value="1" description="Eq. 4: tension x curvature, weight and the centripetal term"/>
+      <Item name="weight_only" value="2" description="The weight component normal to the pipe, q g sin(inclination), as Aarsnes &amp; Shor 2018"/>
     </Enumeration></SimpleType>
   </TypeDefinitions>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
@@ -335,6 +343,12 @@
     <ScalarVariable name="bit_model" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="How the WOB arises: the wob input, or the bit on the hole bottom (contact, drilling and bit-torque laws; needs an elastic friction_model)">
       <Enumeration declaredType="BitModel" min="1" max="2" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="breakaway" valueReference="204" causality="parameter" variability="fixed" initial="exact" description="Friction of a node breaking free inside the Karnopp band">
+      <Enumeration declaredType="Breakaway" min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="normal_force" valueReference="205" causality="parameter" variability="fixed" initial="exact" description="Normal force of the wall friction">
+      <Enumeration declaredType="NormalForce" min="1" max="2" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="friction_model_index" valueReference="210" causality="parameter" variability="fixed" initial="exact" description="friction_model as an Integer (1 static, 2 rigid, 3 elastic_constant, 4 elastic_karnopp), for importers without Enumerations (OSP libcosim); one value with friction_model">
       <Integer min="1" max="4" start="4"/>
     </ScalarVariable>
@@ -345,6 +359,12 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="bit_model_index" valueReference="213" causality="parameter" variability="fixed" initial="exact" description="bit_model as an Integer (1 prescribed, 2 on_bottom), for importers without Enumerations (OSP libcosim); one value with bit_model">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="breakaway_index" valueReference="214" causality="parameter" variability="fixed" initial="exact" description="breakaway as an Integer (1 karnopp, 2 static_in_band), for importers without Enumerations (OSP libcosim); one value with breakaway">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="normal_force_index" valueReference="215" causality="parameter" variability="fixed" initial="exact" description="normal_force as an Integer (1 soft_string, 2 weight_only), for importers without Enumerations (OSP libcosim); one value with normal_force">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="fluid_enabled" valueReference="300" causality="parameter" variability="fixed" initial="exact" description="String in mud (buoyancy, pressures); false = in air">
@@ -401,9 +421,9 @@
       <Unknown index="30" dependencies=""/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>
@@ -433,9 +453,9 @@
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="103"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="107"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

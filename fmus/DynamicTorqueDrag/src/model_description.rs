@@ -5,8 +5,8 @@
 use fmi2::{Description, Enumeration, SimpleType, units};
 
 use dynamic_torque_drag::variables::{
-    BIT_MODEL_ITEMS, BOOLEANS, FRICTION_MODEL_ITEMS, INITIAL_FRICTION_ITEMS, INTEGERS, REALS,
-    STRINGS, TOP_DRIVE_MODEL_ITEMS, Values,
+    BIT_MODEL_ITEMS, BOOLEANS, BREAKAWAY_ITEMS, FRICTION_MODEL_ITEMS, INITIAL_FRICTION_ITEMS,
+    INTEGERS, NORMAL_FORCE_ITEMS, REALS, STRINGS, TOP_DRIVE_MODEL_ITEMS, Values,
 };
 
 /// Model name and identifier (the shared library is `<MODEL_IDENTIFIER>.so`).
@@ -105,6 +105,14 @@ pub static DESCRIPTION: Description<Values> = Description {
         Enumeration {
             name: "BitModel",
             items: BIT_MODEL_ITEMS,
+        },
+        Enumeration {
+            name: "Breakaway",
+            items: BREAKAWAY_ITEMS,
+        },
+        Enumeration {
+            name: "NormalForce",
+            items: NORMAL_FORCE_ITEMS,
         },
     ],
     default_experiment: (0.0, 60.0, 0.01),
