@@ -183,14 +183,12 @@ fn null_as_negative_infinity<'de, D: serde::Deserializer<'de>>(
 }
 
 impl SpeedBin {
-    /// No time yet. Its extremes are the largest finite numbers, not infinities: the
-    /// state is serialized (FMU states) in a format that holds only finite numbers.
     const EMPTY: SpeedBin = SpeedBin {
         duration: 0.0,
         angle: 0.0,
         still: 0.0,
-        min: f64::MAX,
-        max: -f64::MAX,
+        min: f64::INFINITY,
+        max: f64::NEG_INFINITY,
     };
 }
 
