@@ -19,10 +19,8 @@ DTD = ROOT / "target" / "release" / "dtd"
 
 
 def field_data():
-    """The shared Volve field data (WITSML, docs/field.md): `$DTD_FIELD_DATA`, else
-    `shared/data/volve` in a folder above the checkout (beside it, or beside its worktree
-    folder); None if there is none."""
+    """The Volve field data (WITSML, docs/field.md): `$DTD_FIELD_DATA`, else the copy
+    checked in at `data/volve`."""
     if os.environ.get("DTD_FIELD_DATA"):
         return Path(os.environ["DTD_FIELD_DATA"])
-    return next((p / "shared" / "data" / "volve" for p in ROOT.parents if (p / "shared" / "data" / "volve").is_dir()),
-                None)
+    return ROOT / "data" / "volve"

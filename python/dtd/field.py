@@ -39,7 +39,7 @@ def survey_checks(data):
     for well in ("F-4", "F-7", "F-9"):
         run = subprocess.run([str(DTD), "survey", str(data / well / "trajectory.xml")], capture_output=True, text=True,
                              check=True)
-        out[well] = run.stdout.strip().replace(str(data), "shared/data/volve")
+        out[well] = run.stdout.strip().replace(str(data), "data/volve")
     return out
 
 
@@ -99,8 +99,8 @@ def hang_test(rows, hangs, pick_ups, mu):
 
 def main():
     data = field_data()
-    if data is None:
-        raise SystemExit("dtd.field: no shared/data/volve found; set DTD_FIELD_DATA")
+    if not data.is_dir():
+        raise SystemExit(f"dtd.field: no field data at {data} (data/volve in the checkout, or set DTD_FIELD_DATA)")
     logs = sorted((data / "F-4").glob("*Time*_2016-10-04.xml"))
     results = {"survey": survey_checks(data)}
     found, slips, curves = strokes.run(logs, OUT / "strokes")

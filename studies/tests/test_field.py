@@ -20,8 +20,8 @@ from dtd.witsml import Log, WitsmlError, trajectory_depth
 def volve():
     """The shared Volve data (`dtd.field_data`)."""
     found = field_data()
-    if found is None:
-        pytest.fail("the Volve field data: shared/data/volve beside the repository, or set DTD_FIELD_DATA")
+    if not found.is_dir():
+        pytest.fail(f"the Volve field data: no folder {found} (data/volve in the checkout, or set DTD_FIELD_DATA)")
     return found
 
 

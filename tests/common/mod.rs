@@ -220,18 +220,14 @@ pub fn number_after(text: &str, prefix: &str) -> f64 {
         .unwrap_or_else(|| panic!("no number after {prefix:?} in {text}"))
 }
 
-/// The shared Volve data (`shared/data/volve` beside the repository or its worktree
-/// folder, or `$DTD_FIELD_DATA`).
+/// The Volve field data: the copy checked in at `data/volve`, or `$DTD_FIELD_DATA`.
 pub fn volve() -> PathBuf {
     if let Some(dir) = std::env::var_os("DTD_FIELD_DATA") {
         return PathBuf::from(dir);
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     root.ancestors()
-        .skip(1)
-        .map(|a| a.join("shared/data/volve"))
+        .map(|a| a.join("data/volve"))
         .find(|d| d.is_dir())
-        .expect(
-            "the Volve field data: shared/data/volve beside the repository, or set DTD_FIELD_DATA",
-        )
+        .expect("the Volve field data: data/volve in the checkout, or set DTD_FIELD_DATA")
 }
