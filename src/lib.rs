@@ -19,6 +19,7 @@ pub mod kernel;
 pub mod limits;
 pub mod mesh;
 pub mod models;
+mod profiles;
 pub mod rotation;
 pub mod scenario;
 pub mod solver;
