@@ -55,7 +55,7 @@ impl Hold {
         };
         let rate = (load - before) / age;
         let end = load + rate * h;
-        let bounded = end.clamp(0.0, HOOK_LOAD_RANGE_N.max);
+        let bounded = end.clamp(HOOK_LOAD_RANGE_N.min, HOOK_LOAD_RANGE_N.max);
         if bounded == end {
             rate
         } else {
