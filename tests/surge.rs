@@ -9,7 +9,7 @@ mod common;
 
 use std::f64::consts::{FRAC_PI_4, PI};
 
-use common::{build, frictionless, vertical};
+use common::{build, exact_annulus_gradient, frictionless, vertical};
 use dynamic_torque_drag::surge::{HerschelBulkley, PA_PER_FANN_DIAL};
 use dynamic_torque_drag::{FrictionModel, ModelConfig, Simulation, StepInput};
 use model_kit::units::{GRAVITY_M_S2, INCH_M, PA_PER_PSI};
@@ -54,51 +54,6 @@ fn surge_at_speed(sim: &mut Simulation, v: f64) -> f64 {
     };
     sim.advance(h, &input).expect("step");
     sim.outputs().surge_pressure
-}
-
-/// The exact laminar Newtonian gradient Γ [Pa/m] of a concentric annulus (pipe radius
-/// `rp`, hole `rh`, viscosity `mu`) whose pipe moves down at `v` carrying the upward flux
-/// `q`: the ODE (1/r)(r u')' = −Γ/μ, u(rp) = −v, u(rh) = 0, solved by central differences
-/// on 20 000 cells (Thomas algorithm) for Γ = 1 with still walls and for Γ = 0 with the
-/// moving wall; the flux ∫ 2π r u dr (trapezoid) is linear in both, so Γ follows.
-fn exact_annulus_gradient(rp: f64, rh: f64, mu: f64, v: f64, q: f64) -> f64 {
-    let cells = 20_000;
-    let dr = (rh - rp) / cells as f64;
-    let r = |k: usize| rp + k as f64 * dr;
-    // Interior unknowns k = 1..cells-1: (r_{k+½}(u_{k+1} − u_k) − r_{k−½}(u_k − u_{k−1})) / (r_k dr²) = rhs.
-    let solve = |rhs: f64, wall: f64| -> Vec<f64> {
-        let m = cells - 1;
-        let (mut a, mut b, mut c, mut d) = (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
-        for j in 0..m {
-            let k = j + 1;
-            let (up, down) = (r(k) + 0.5 * dr, r(k) - 0.5 * dr);
-            a[j] = down;
-            b[j] = -(up + down);
-            c[j] = up;
-            d[j] = rhs * r(k) * dr * dr;
-        }
-        d[0] -= a[0] * wall;
-        for j in 1..m {
-            let w = a[j] / b[j - 1];
-            b[j] -= w * c[j - 1];
-            d[j] -= w * d[j - 1];
-        }
-        let mut u = vec![0.0; cells + 1];
-        u[0] = wall;
-        u[m] = d[m - 1] / b[m - 1];
-        for j in (0..m - 1).rev() {
-            u[j + 1] = (d[j] - c[j] * u[j + 2]) / b[j];
-        }
-        u
-    };
-    let flux = |u: &[f64]| {
-        (0..cells)
-            .map(|k| PI * (r(k) * u[k] + r(k + 1) * u[k + 1]) * dr)
-            .sum::<f64>()
-    };
-    let unit_gradient = flux(&solve(-1.0 / mu, 0.0));
-    let wall = flux(&solve(0.0, -v));
-    (q - wall) / unit_gradient
 }
 
 #[test]
