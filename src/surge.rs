@@ -86,6 +86,13 @@ pub struct HerschelBulkley {
     pub consistency: f64,
 }
 
+/// Flow behaviour indices n the API RP 13D friction factors are used for [1]: the range
+/// of Dodge & Metzner's (1959) chart, which the turbulent f = a/Re_G^b and the transition
+/// Reynolds numbers 3470 − 1370 n, 4270 − 1370 n come from. Outside it they are no longer a
+/// fit of anything (below n ≈ 1.2e-4 a turns negative; above 2.53 the laminar range ends at
+/// a negative Reynolds number); drilling muds lie within 0.2-1.
+pub const FLOW_INDEX_RANGE: (f64, f64) = (0.2, 2.0);
+
 /// Where the mud flows: the two conduits of API RP 13D.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Conduit {
@@ -106,7 +113,8 @@ impl HerschelBulkley {
     }
 
     /// API RP 13D (2010) parameters from the Fann 35 dial readings at 600, 300, 6 and
-    /// 3 rpm [dial units]; refuses readings no mud gives.
+    /// 3 rpm [dial units]; refuses readings no mud gives, and a flow index outside
+    /// [`FLOW_INDEX_RANGE`].
     pub fn from_fann(r600: f64, r300: f64, r6: f64, r3: f64) -> Result<Self> {
         let readings = [
             ("fann_600", r600),
@@ -152,6 +160,16 @@ impl HerschelBulkley {
             ));
         }
         let n = ((r600 - tau_y) / (r300 - tau_y)).log2();
+        let (lo, hi) = FLOW_INDEX_RANGE;
+        if !(lo..=hi).contains(&n) {
+            return Err(Error::param(
+                "fann_600",
+                r600,
+                &format!(
+                    "gives with fann_300 = {r300} the flow index n = log2((fann_600 - tau_y)/(fann_300 - tau_y)) = {n:.4}, outside [{lo}, {hi}] where API RP 13D's friction factors hold (a drilling mud's n is 0.2-1)"
+                ),
+            ));
+        }
         Ok(HerschelBulkley {
             yield_stress: PA_PER_FANN_DIAL * tau_y,
             flow_index: n,

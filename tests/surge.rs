@@ -9,9 +9,9 @@ mod common;
 
 use std::f64::consts::{FRAC_PI_4, PI};
 
-use common::{build, exact_annulus_gradient, frictionless, vertical};
+use common::{build, exact_annulus_gradient, frictionless, surge_at_speed, vertical};
 use dynamic_torque_drag::surge::{HerschelBulkley, PA_PER_FANN_DIAL};
-use dynamic_torque_drag::{FrictionModel, ModelConfig, Simulation, StepInput};
+use dynamic_torque_drag::{FrictionModel, ModelConfig};
 use model_kit::units::{GRAVITY_M_S2, INCH_M, PA_PER_PSI};
 
 const FT_M: f64 = 0.3048;
@@ -42,18 +42,6 @@ fn rigid_string(
     c.fluid.plastic_viscosity = pv;
     c.fluid.yield_point = yp;
     c
-}
-
-/// Steps `sim` once with the hook moving at `v` [m/s, + down] and returns its outputs' surge.
-fn surge_at_speed(sim: &mut Simulation, v: f64) -> f64 {
-    let h = 0.01;
-    let input = StepInput {
-        hook_displacement: sim.outputs().hook_displacement,
-        hook_velocity: Some(v),
-        ..Default::default()
-    };
-    sim.advance(h, &input).expect("step");
-    sim.outputs().surge_pressure
 }
 
 #[test]

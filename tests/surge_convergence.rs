@@ -11,10 +11,12 @@ mod common;
 use std::f64::consts::{FRAC_PI_4, PI};
 use std::path::PathBuf;
 
-use common::{build, exact_annulus_gradient, scratch_dir, smooth_motion, vertical};
+use common::{
+    build, exact_annulus_gradient, rigid_vertical, scratch_dir, smooth_motion, surge_at_speed,
+};
 use dynamic_torque_drag::drillstring::Section;
 use dynamic_torque_drag::well::WellConfig;
-use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig, Simulation, StepInput};
+use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig, Simulation};
 use model_kit::units::{GRAVITY_M_S2, INCH_M};
 
 /// Trip speed [m/s, down] and the half-cosine ramp to it [s].
@@ -215,30 +217,6 @@ fn surge_and_ecd_of_a_steady_trip_in_the_papers_well_converge() {
 #[test]
 fn surge_and_ecd_of_a_steady_trip_in_a_turning_well_with_a_bha_converge() {
     converges("3-D well, BHA", &turning_well(turning_survey()));
-}
-
-/// A rigid, frictionless string of `sections` in a vertical hole `depth` m deep of
-/// diameter `hole` [m], Newtonian or Bingham mud (density 1000 kg/m³).
-fn rigid_vertical(sections: Vec<Section>, depth: f64, hole: f64, pv: f64, yp: f64) -> ModelConfig {
-    let mut c = common::frictionless(vertical(depth));
-    c.friction.model = FrictionModel::Rigid;
-    c.string.sections = sections;
-    c.fluid.hole_diameter = hole;
-    c.fluid.mud_density = 1000.0;
-    c.fluid.plastic_viscosity = pv;
-    c.fluid.yield_point = yp;
-    c
-}
-
-/// One step of 10 ms with the hook moving down at `v` [m/s]; the surge at the bit [Pa].
-fn surge_at_speed(sim: &mut Simulation, v: f64) -> f64 {
-    let input = StepInput {
-        hook_displacement: sim.outputs().hook_displacement,
-        hook_velocity: Some(v),
-        ..Default::default()
-    };
-    sim.advance(0.01, &input).expect("step");
-    sim.outputs().surge_pressure
 }
 
 /// The sections of a 2700 m string from the bit up: (OD, ID [m], length [m]).

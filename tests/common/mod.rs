@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use dynamic_torque_drag::drillstring::Section;
 use dynamic_torque_drag::models::{StaticMode, static_hook_load};
 use dynamic_torque_drag::well::WellConfig;
-use dynamic_torque_drag::{InitialFriction, ModelConfig, Simulation, StepInput};
+use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig, Simulation, StepInput};
 use model_kit::units::GRAVITY_M_S2;
 
 /// The paper's string in a vertical hole `length` [m] deep, otherwise the defaults.
@@ -275,4 +275,34 @@ pub fn exact_annulus_gradient(rp: f64, rh: f64, mu: f64, v: f64, q: f64) -> f64 
     let unit_gradient = flux(&solve(-1.0 / mu, 0.0));
     let wall = flux(&solve(0.0, -v));
     (q - wall) / unit_gradient
+}
+
+/// A rigid, frictionless string of `sections` in a vertical hole `depth` m deep of
+/// diameter `hole` [m], Newtonian or Bingham mud (density 1000 kg/m³).
+pub fn rigid_vertical(
+    sections: Vec<Section>,
+    depth: f64,
+    hole: f64,
+    pv: f64,
+    yp: f64,
+) -> ModelConfig {
+    let mut c = frictionless(vertical(depth));
+    c.friction.model = FrictionModel::Rigid;
+    c.string.sections = sections;
+    c.fluid.hole_diameter = hole;
+    c.fluid.mud_density = 1000.0;
+    c.fluid.plastic_viscosity = pv;
+    c.fluid.yield_point = yp;
+    c
+}
+
+/// One step of 10 ms with the hook moving down at `v` [m/s]; the surge at the bit [Pa].
+pub fn surge_at_speed(sim: &mut Simulation, v: f64) -> f64 {
+    let input = StepInput {
+        hook_displacement: sim.outputs().hook_displacement,
+        hook_velocity: Some(v),
+        ..Default::default()
+    };
+    sim.advance(0.01, &input).expect("step");
+    sim.outputs().surge_pressure
 }
