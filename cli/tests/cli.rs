@@ -376,9 +376,15 @@ fn rig_writes_timeseries_and_plot() {
     let (ok, stderr) = dtd_out("rig", &scenario, &out);
     assert!(ok, "{stderr}");
     let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
-    assert!(csv.lines().next().unwrap().starts_with(
+    let header = csv.lines().next().unwrap();
+    assert!(header.starts_with(
         "time,hook_load,measured_hook_load,fast_line_tension,dead_line_tension,hook_displacement"
     ));
+    // The surge beside the slips' columns (issue 21), sampled at the output interval.
+    assert!(
+        header.contains(",stands_removed,bit_depth,surge_pressure,ecd_bit,"),
+        "{header}"
+    );
     assert_eq!(csv.lines().count(), 1 + 401, "t = 0 and 400 steps of 5 ms");
     assert_png(&out.join("rig.png"));
 }

@@ -219,6 +219,10 @@ pub struct RigSample {
     pub stands_removed: i32,
     /// Measured depth of the bit [m MD].
     pub bit_depth: f64,
+    /// Bottom-hole pressure change the pipe's motion makes [Pa; + surge, − swab].
+    pub surge_pressure: f64,
+    /// Equivalent circulating density at the bit, the surge included [kg/m³].
+    pub ecd_bit: f64,
     /// Drum speed [rad/s, + hoisting].
     pub drum_speed: f64,
     /// Motor torque at the motor shaft [N·m, + hoisting].
@@ -398,9 +402,11 @@ impl Rig {
         )
     }
 
-    /// The output row now.
+    /// The output row now (the surge's pass over the string's segments is made here, at
+    /// the output interval, not at every coupling step).
     pub fn sample(&self, driller: &DrillerInputs) -> RigSample {
         let s = self.string.outputs_without_on_demand();
+        let surge = self.string.surge_outputs();
         let d = self.drawworks.outputs();
         RigSample {
             time: d.time,
@@ -416,6 +422,8 @@ impl Rig {
             slips_load: s.slips_load,
             stands_removed: self.stands_removed,
             bit_depth: s.bit_depth,
+            surge_pressure: surge.bottom_hole,
+            ecd_bit: surge.ecd_bit,
             drum_speed: d.drum_speed,
             motor_torque: d.motor_torque,
             motor_power: d.motor_power,

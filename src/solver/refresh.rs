@@ -287,6 +287,13 @@ impl Simulation {
         }
     }
 
+    /// The surge's scalar outputs at the current time ([`crate::surge`]; `surge_pressure`
+    /// is their `bottom_hole`) without the string limits' pass of [`Self::outputs`]: for a
+    /// caller that samples them at its own output interval (`dtd rig`).
+    pub fn surge_outputs(&self) -> SurgeOutputs {
+        self.surge_profile().1
+    }
+
     /// Surge pressure at each node at the current time [Pa] and the surge's scalar
     /// outputs ([`crate::surge`]).
     fn surge_profile(&self) -> (Vec<f64>, SurgeOutputs) {
