@@ -1,0 +1,209 @@
+//! A trip out stand by stand (issue 21) in a deviated well with wall friction, not only the
+//! vertical frictionless hole of `tests/connections.rs`: at a slow steady pull the hook load
+//! of each stand, and its fall from one stand to the next, are those of the soft-string
+//! balance of the string as it then is (Johancsik's static pick-up load, with the mud's
+//! drag at the trip's speed: the rigid dynamic model of `models.rs`, which at rest is the
+//! static one), on the string the connections left and on a string meshed afresh.
+#![allow(clippy::field_reassign_with_default)]
+
+mod common;
+
+use std::f64::consts::PI;
+use std::path::Path;
+
+use common::build;
+use dynamic_torque_drag::connection::set_stands_removed;
+use dynamic_torque_drag::mesh::Mesh;
+use dynamic_torque_drag::models::{StaticMode, rigid_string_forces, static_hook_load};
+use dynamic_torque_drag::{FrictionModel, InitialFriction, ModelConfig, Simulation, StepInput};
+
+const STAND_M: f64 = 28.0;
+/// Communication step [s].
+const H_S: f64 = 0.01;
+/// Pull speed [m/s, up], its half-cosine ramps [s], the rest before the slips are set [s].
+const SPEED_M_S: f64 = 0.3;
+const RAMP_S: f64 = 5.0;
+const SETTLE_S: f64 = 10.0;
+/// Stands pulled.
+const STANDS: i32 = 10;
+/// The mud's drag on the moving pipe [N·s/m²] (the Couette term off, so the drag is this).
+const DRAG: f64 = 50.0;
+/// Segment length [m]: a quarter stand, so that the nodes left by a connection and those
+/// of a string meshed afresh sit at the same depths (see the test's comment).
+const SEGMENT_M: f64 = 7.0;
+
+/// The paper's well (vertical to 1000 m, 300 m radius to horizontal, TD 2700 m), string,
+/// friction (μ_s 0.25, μ_d 0.2) and mud, the bit 103 m off TD (2597 m: 371 segments).
+fn deviated_well() -> ModelConfig {
+    let mut c = ModelConfig::default();
+    c.friction.model = FrictionModel::ElasticKarnopp;
+    c.friction.initial = InitialFriction::PickUp;
+    c.fluid.mud_damping_scale = 0.0;
+    c.fluid.pipe_drag_coefficient = DRAG;
+    c.string.bit_depth = 2597.0;
+    c.numerics.segment_length = SEGMENT_M;
+    c
+}
+
+/// One step with the hook (string frame, + down) going from `from` to `to`.
+fn step(sim: &mut Simulation, from: f64, to: f64) {
+    let input = StepInput {
+        hook_displacement: from,
+        hook_velocity: Some((to - from) / H_S),
+        ..Default::default()
+    };
+    sim.advance(H_S, &input).expect("step");
+}
+
+/// The hook load of the soft-string balance of `mesh` pulled out at `speed` [m/s], as a
+/// rigid body at steady speed (friction down, the drag c v on every node); 0: Johancsik's
+/// static pick-up load.
+fn soft_string_pick_up(mesh: &Mesh, speed: f64) -> f64 {
+    let mut forces = vec![0.0; mesh.segments()];
+    let top = rigid_string_forces(
+        mesh,
+        StaticMode::PickUp.direction(),
+        0.0,
+        -speed,
+        mesh.bit_force(0.0),
+        &mut forces,
+    );
+    mesh.real_top_force(top)
+}
+
+/// Pulls one stand out of the slips at [`SPEED_M_S`] and sets it back in them; the mean
+/// hook load over the middle fifth of the pull (its steady part).
+fn pull_stand(sim: &mut Simulation) -> f64 {
+    sim.set_slips(false);
+    let top = sim.outputs().hook_displacement;
+    let cruise = STAND_M / SPEED_M_S;
+    let duration = cruise + RAMP_S;
+    let ramp_distance =
+        |tau: f64| SPEED_M_S * (tau / 2.0 - RAMP_S / (2.0 * PI) * (PI * tau / RAMP_S).sin());
+    let x = |t: f64| -> f64 {
+        if t <= 0.0 {
+            0.0
+        } else if t < RAMP_S {
+            ramp_distance(t)
+        } else if t < cruise {
+            ramp_distance(RAMP_S) + SPEED_M_S * (t - RAMP_S)
+        } else if t < duration {
+            STAND_M - ramp_distance(duration - t)
+        } else {
+            STAND_M
+        }
+    };
+    let steps = (duration / H_S).round() as usize;
+    let (mut sum, mut count) = (0.0, 0);
+    for k in 0..steps {
+        let t = k as f64 * H_S;
+        step(sim, top - x(t), top - x(t + H_S));
+        if (0.4 * duration..0.6 * duration).contains(&(t + H_S)) {
+            sum += sim.outputs().hook_load;
+            count += 1;
+        }
+    }
+    for _ in 0..(SETTLE_S / H_S).round() as usize {
+        let top = sim.outputs().hook_displacement;
+        step(sim, top, top);
+    }
+    sim.set_slips(true);
+    sum / count as f64
+}
+
+// Independent result: at a steady pull every node slides up at the hook's speed, so the
+// string's node balance is the rigid string's at that speed (Eq. 15 with a = 0): the
+// soft-string pick-up load with the drag, from the bit up (Johancsik's static pick-up load
+// at v = 0). Of the string the connections left: what is compared is the wave solver's
+// steady state and the state carried over the connections. And of the string meshed afresh
+// with the bit 28 m higher per stand, which tests the connection's re-meshing too.
+//
+// Δs = 7 m and a 2597 m string (371 segments) make the connections' mesh and the fresh one
+// the same nodes at every stand, with the same depths against the kick-off and the end of
+// the build. The mesh samples each segment's curvature at its midpoint, so a segment
+// straddling either turns by 0 or Δs/R at once, and with Δs = 9 m, where a stand is not a
+// whole number of segments, the nodes shift by 1 m against the well per stand and the hook
+// load jumps by up to about μ T Δs/R ≈ 1.8 kN (0.2-0.4 % of it) whenever a midpoint crosses
+// one: 30-60 % of a stand's fall (docs/validation.md). Not what this test is about.
+//
+// Tolerances, set before the runs. The mid-pull is 45 s after the ramp; the drag damps the
+// axial waves at c/(2 m) = 0.86 1/s and the sliding friction does not excite them, so the
+// dynamic load is the balance's to the ringing left (e^-39: none) and the Karnopp band
+// (1e-4 m/s against 0.3 m/s): each stand's load within 1e-3 of the balance's, each stand's
+// fall (about 2 kN: in the vertical section the string's length does not change, the
+// horizontal loses 28 m of friction, μ q g 28 m through the build's capstan e^{μπ/2}) within
+// 2 % of the balance's on its mesh and on the fresh mesh.
+#[test]
+fn each_stand_out_of_a_deviated_well_drops_the_hook_load_as_the_soft_string_balance() {
+    let c = deviated_well();
+    let mut sim = build(&c, 0.0);
+    sim.set_slips(true);
+    let (mut ours, mut balance, mut fresh, mut johancsik) = (vec![], vec![], vec![], vec![]);
+    for stand in 0..STANDS {
+        let mesh = sim.mesh().clone();
+        balance.push(soft_string_pick_up(&mesh, SPEED_M_S));
+        let mut afresh = c.clone();
+        afresh.string.bit_depth = c.string.bit_depth - f64::from(stand) * STAND_M;
+        let fresh_mesh = afresh.mesh(Path::new(".")).unwrap();
+        assert_eq!(
+            fresh_mesh.node_md.len(),
+            mesh.node_md.len(),
+            "stand {stand}"
+        );
+        for (a, b) in fresh_mesh.node_md.iter().zip(&mesh.node_md) {
+            assert!((a - b).abs() < 1e-6, "stand {stand}: node at {a} vs {b} m");
+        }
+        fresh.push(soft_string_pick_up(&fresh_mesh, SPEED_M_S));
+        johancsik.push(static_hook_load(&fresh_mesh, StaticMode::PickUp, 0.0));
+        ours.push(pull_stand(&mut sim));
+        set_stands_removed(&c, Path::new("."), &mut sim, stand + 1, STAND_M)
+            .expect("stand broken out");
+    }
+    for k in 0..STANDS as usize {
+        println!(
+            "stand {}: hook load {:.1} kN, balance on its mesh {:.1} ({:+.4} %), meshed afresh {:.1}, static pick-up {:.1} kN",
+            k + 1,
+            ours[k] / 1e3,
+            balance[k] / 1e3,
+            100.0 * (ours[k] / balance[k] - 1.0),
+            fresh[k] / 1e3,
+            johancsik[k] / 1e3
+        );
+        assert!(
+            (ours[k] / balance[k] - 1.0).abs() < 1e-3,
+            "stand {}: {} vs {}",
+            k + 1,
+            ours[k],
+            balance[k]
+        );
+    }
+    let fall = |x: &[f64], k: usize| x[k] - x[k + 1];
+    for k in 0..STANDS as usize - 1 {
+        let (a, b, f, j) = (
+            fall(&ours, k),
+            fall(&balance, k),
+            fall(&fresh, k),
+            fall(&johancsik, k),
+        );
+        println!(
+            "stand {} -> {}: falls by {a:.1} N; balance {b:.1} N ({:+.2} %), meshed afresh {f:.1} N, static pick-up {j:.1} N (+ drag c v 28 m = {:.1} N)",
+            k + 1,
+            k + 2,
+            100.0 * (a / b - 1.0),
+            DRAG * SPEED_M_S * STAND_M
+        );
+        assert!(
+            b > 0.0 && (a / b - 1.0).abs() < 0.02,
+            "stand {}: {a} vs {b}",
+            k + 1
+        );
+        assert!((a / f - 1.0).abs() < 0.02, "stand {}: {a} vs {f}", k + 1);
+    }
+    let last = STANDS as usize - 1;
+    println!(
+        "nine stands: hook load falls by {:.1} N, meshed afresh {:.1} N, static pick-up {:.1} N",
+        ours[0] - ours[last],
+        fresh[0] - fresh[last],
+        johancsik[0] - johancsik[last]
+    );
+}
