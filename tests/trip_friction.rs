@@ -55,25 +55,27 @@ fn step(sim: &mut Simulation, from: f64, to: f64) {
     sim.advance(H_S, &input).expect("step");
 }
 
-/// The hook load of the soft-string balance of `mesh` pulled out at `speed` [m/s], as a
-/// rigid body at steady speed (friction down, the drag c v on every node); 0: Johancsik's
-/// static pick-up load.
-fn soft_string_pick_up(mesh: &Mesh, speed: f64) -> f64 {
+/// The hook load of the soft-string balance of `mesh` moving at `velocity` [m/s, + down],
+/// as a rigid body at steady speed (sliding friction against the motion, the drag c v on
+/// every node); at 0 (with `mode`'s friction direction) Johancsik's static load.
+fn soft_string(mesh: &Mesh, mode: StaticMode, velocity: f64) -> f64 {
     let mut forces = vec![0.0; mesh.segments()];
     let top = rigid_string_forces(
         mesh,
-        StaticMode::PickUp.direction(),
+        mode.direction(),
         0.0,
-        -speed,
+        velocity,
         mesh.bit_force(0.0),
         &mut forces,
     );
     mesh.real_top_force(top)
 }
 
-/// Pulls one stand out of the slips at [`SPEED_M_S`] and sets it back in them; the mean
-/// hook load over the middle fifth of the pull (its steady part).
-fn pull_stand(sim: &mut Simulation) -> f64 {
+/// Moves one stand out of (`down` false) or into the hole from the slips at
+/// [`SPEED_M_S`] and sets the slips again; the mean hook load over the middle fifth of the
+/// move (its steady part).
+fn move_stand(sim: &mut Simulation, down: bool) -> f64 {
+    let sign = if down { -1.0 } else { 1.0 };
     sim.set_slips(false);
     let top = sim.outputs().hook_displacement;
     let cruise = STAND_M / SPEED_M_S;
@@ -97,7 +99,7 @@ fn pull_stand(sim: &mut Simulation) -> f64 {
     let (mut sum, mut count) = (0.0, 0);
     for k in 0..steps {
         let t = k as f64 * H_S;
-        step(sim, top - x(t), top - x(t + H_S));
+        step(sim, top - sign * x(t), top - sign * x(t + H_S));
         if (0.4 * duration..0.6 * duration).contains(&(t + H_S)) {
             sum += sim.outputs().hook_load;
             count += 1;
@@ -133,17 +135,28 @@ fn pull_stand(sim: &mut Simulation) -> f64 {
 // fall (about 2 kN: in the vertical section the string's length does not change, the
 // horizontal loses 28 m of friction, μ q g 28 m through the build's capstan e^{μπ/2}) within
 // 2 % of the balance's on its mesh and on the fresh mesh.
-#[test]
-fn each_stand_out_of_a_deviated_well_drops_the_hook_load_as_the_soft_string_balance() {
-    let c = deviated_well();
+/// Trips ten stands out of the deviated well from 2597 m (`down` false) or into it from
+/// 2317 m (true) and checks each move's steady hook load and each stand's change against the
+/// soft-string balance (the tolerances above).
+fn trip(down: bool) {
+    let (mode, velocity, per_stand) = if down {
+        (StaticMode::SlackOff, SPEED_M_S, -1)
+    } else {
+        (StaticMode::PickUp, -SPEED_M_S, 1)
+    };
+    let mut c = deviated_well();
+    if down {
+        c.string.bit_depth -= f64::from(STANDS) * STAND_M;
+    }
+    let start = c.string.bit_depth;
     let mut sim = build(&c, 0.0);
     sim.set_slips(true);
     let (mut ours, mut balance, mut fresh, mut johancsik) = (vec![], vec![], vec![], vec![]);
     for stand in 0..STANDS {
         let mesh = sim.mesh().clone();
-        balance.push(soft_string_pick_up(&mesh, SPEED_M_S));
+        balance.push(soft_string(&mesh, mode, velocity));
         let mut afresh = c.clone();
-        afresh.string.bit_depth = c.string.bit_depth - f64::from(stand) * STAND_M;
+        afresh.string.bit_depth = start - f64::from(per_stand * stand) * STAND_M;
         let fresh_mesh = afresh.mesh(Path::new(".")).unwrap();
         assert_eq!(
             fresh_mesh.node_md.len(),
@@ -153,15 +166,22 @@ fn each_stand_out_of_a_deviated_well_drops_the_hook_load_as_the_soft_string_bala
         for (a, b) in fresh_mesh.node_md.iter().zip(&mesh.node_md) {
             assert!((a - b).abs() < 1e-6, "stand {stand}: node at {a} vs {b} m");
         }
-        fresh.push(soft_string_pick_up(&fresh_mesh, SPEED_M_S));
-        johancsik.push(static_hook_load(&fresh_mesh, StaticMode::PickUp, 0.0));
-        ours.push(pull_stand(&mut sim));
-        set_stands_removed(&c, Path::new("."), &mut sim, stand + 1, STAND_M)
-            .expect("stand broken out");
+        fresh.push(soft_string(&fresh_mesh, mode, velocity));
+        johancsik.push(static_hook_load(&fresh_mesh, mode, 0.0));
+        ours.push(move_stand(&mut sim, down));
+        set_stands_removed(
+            &c,
+            Path::new("."),
+            &mut sim,
+            per_stand * (stand + 1),
+            STAND_M,
+        )
+        .expect("stand broken out or made up");
     }
+    let direction = if down { "in" } else { "out" };
     for k in 0..STANDS as usize {
         println!(
-            "stand {}: hook load {:.1} kN, balance on its mesh {:.1} ({:+.4} %), meshed afresh {:.1}, static pick-up {:.1} kN",
+            "{direction}, stand {}: hook load {:.1} kN, balance on its mesh {:.1} ({:+.4} %), meshed afresh {:.1}, static {:.1} kN",
             k + 1,
             ours[k] / 1e3,
             balance[k] / 1e3,
@@ -177,16 +197,16 @@ fn each_stand_out_of_a_deviated_well_drops_the_hook_load_as_the_soft_string_bala
             balance[k]
         );
     }
-    let fall = |x: &[f64], k: usize| x[k] - x[k + 1];
+    let change = |x: &[f64], k: usize| x[k] - x[k + 1];
     for k in 0..STANDS as usize - 1 {
         let (a, b, f, j) = (
-            fall(&ours, k),
-            fall(&balance, k),
-            fall(&fresh, k),
-            fall(&johancsik, k),
+            change(&ours, k),
+            change(&balance, k),
+            change(&fresh, k),
+            change(&johancsik, k),
         );
         println!(
-            "stand {} -> {}: falls by {a:.1} N; balance {b:.1} N ({:+.2} %), meshed afresh {f:.1} N, static pick-up {j:.1} N (+ drag c v 28 m = {:.1} N)",
+            "{direction}, stand {} -> {}: falls by {a:.1} N; balance {b:.1} N ({:+.3} %), meshed afresh {f:.1} N, static {j:.1} N (drag c v 28 m = {:.1} N)",
             k + 1,
             k + 2,
             100.0 * (a / b - 1.0),
@@ -201,9 +221,22 @@ fn each_stand_out_of_a_deviated_well_drops_the_hook_load_as_the_soft_string_bala
     }
     let last = STANDS as usize - 1;
     println!(
-        "nine stands: hook load falls by {:.1} N, meshed afresh {:.1} N, static pick-up {:.1} N",
+        "{direction}, nine stands: hook load falls by {:.1} N, meshed afresh {:.1} N, static {:.1} N",
         ours[0] - ours[last],
         fresh[0] - fresh[last],
         johancsik[0] - johancsik[last]
     );
+}
+
+#[test]
+fn each_stand_out_of_a_deviated_well_drops_the_hook_load_as_the_soft_string_balance() {
+    trip(false);
+}
+
+// The same for a trip in, the stands made up at the top (`connect`'s other branch: the new
+// stand hung in static balance above the old top): sliding friction up, the hook load
+// falling per stand by the friction of the horizontal's 28 m more (Johancsik's slack-off).
+#[test]
+fn each_stand_into_a_deviated_well_drops_the_hook_load_as_the_soft_string_balance() {
+    trip(true);
 }
