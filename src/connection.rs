@@ -21,8 +21,9 @@ pub const MAX_STANDS: i32 = 1000;
 
 /// The top section's segments (lengths top down) after `change` m of pipe is taken off
 /// the top (negative: added) of a top section cut into `top`. Taking off: the nodes below
-/// the new top are kept, the first of them dropped if it would leave a top segment shorter
-/// than half the one it was part of (so the time step the mesh allows stays). Adding: the
+/// the new top are kept, the first of them dropped if the pipe left above it would be
+/// shorter than the segment it ended (so the new top segment is one to two segments long
+/// and the time step the mesh allows stays). Adding: the
 /// new pipe in equal segments of at most `segment_length` above the old ones. `None` when
 /// the change leaves no segment.
 pub fn top_segments_after(top: &[f64], change: f64, segment_length: f64) -> Option<Vec<f64>> {
