@@ -96,11 +96,11 @@ pub enum Error {
         step: f64,
         /// The fastest hook speed over the step [m/s].
         speed: f64,
-        /// [`crate::limits::MAX_HOOK_SPEED_M_S`].
+        /// The fastest hook speed allowed, hook_velocity's bound [m/s].
         bound: f64,
     },
-    /// The solution left the bounds of any string that has not parted
-    /// ([`crate::solver::State::validate`]).
+    /// The solution left the bounds of any string that has not parted (the solver's
+    /// check of its state).
     #[error("the solution left its bounds at t = {time} s: {message}")]
     OutOfBounds {
         /// Simulation time [s].
