@@ -1,7 +1,7 @@
 //! Rotation (SPEC §6): the top drive that turns the top of the torsional field, and the
 //! torsional parameters that are not properties of a pipe section (those, G and r_c, live
 //! in [`crate::drillstring::Section`]). The torsional field itself is stepped beside the
-//! axial one in [`crate::solver`].
+//! axial one by the `solver`, which uses this module.
 //!
 //! Sign convention: angles, rotary speeds and torques are positive in the drilling
 //! direction (clockwise seen from above); the surface torque is positive when the top
