@@ -1,7 +1,7 @@
 //! The input profiles of a scenario over time: the hook motion ([`HookProfile`]), the
 //! WOB ([`WobProfile`]), the pump rate ([`PumpProfile`]) and the top-drive speed and
 //! torque on bit ([`RotationProfile`]), with their bounds and validation. Their TOML
-//! forms are described in [`crate::scenario`], which re-exports them.
+//! forms are described in the `scenario` module, which re-exports them.
 
 use model_kit::Bounded;
 use serde::{Deserialize, Serialize};
