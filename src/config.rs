@@ -7,11 +7,11 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::bit::BitConfig;
-use crate::drillstring::{DrillString, STEEL_DENSITY_KG_M3, Section};
+use crate::drillstring::{DrillString, G105_YIELD_STRENGTH_PA, STEEL_DENSITY_KG_M3, Section};
 use crate::error::{Error, Result, require_non_negative};
 use crate::fluid::Fluid;
 use crate::friction::FrictionConfig;
-use crate::integrity::{G105_YIELD_STRENGTH_PA, validate_clearance};
+use crate::integrity::validate_clearance;
 use crate::mesh::Mesh;
 use crate::rotation::RotationConfig;
 use crate::well::{Well, WellConfig};

@@ -6,7 +6,6 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_positive, require_within};
-use crate::integrity::G105_YIELD_STRENGTH_PA;
 use crate::limits::{
     APPARENT_DENSITY_KG_M3, MAX_LINEAR_MASS_KG_M, MAX_MEASURED_DEPTH_M, MAX_PIPE_OD_M,
     MAX_SECTIONS, MIN_LINEAR_MASS_KG_M, MIN_PIPE_OD_M, MIN_SECTION_LENGTH_M, SHEAR_MODULUS_PA,
@@ -21,6 +20,9 @@ pub const STEEL_POISSON_RATIO: f64 = 0.3;
 /// Density of steel used by default [kg/m³] (carbon and low-alloy steel, as T&D programs
 /// buoy the string with it).
 pub const STEEL_DENSITY_KG_M3: f64 = 7850.0;
+/// Minimum yield strength of API grade G-105 drill pipe, 105 000 psi [Pa] (API Spec 5DP,
+/// Table C.4), the default grade (the paper names none).
+pub const G105_YIELD_STRENGTH_PA: f64 = 105_000.0 * model_kit::units::PA_PER_PSI;
 
 /// One pipe section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

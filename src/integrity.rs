@@ -44,9 +44,6 @@ use crate::drillstring::Section;
 use crate::error::{Error, Result};
 use crate::mesh::Mesh;
 
-/// Minimum yield strength of API grade G-105 drill pipe, 105 000 psi [Pa] (API Spec 5DP,
-/// Table C.4), the default grade (the paper names none).
-pub const G105_YIELD_STRENGTH_PA: f64 = 105_000.0 * model_kit::units::PA_PER_PSI;
 /// Lubinski's constant of the onset of sinusoidal buckling in vertical hole [1].
 const LUBINSKI_SINUSOIDAL: f64 = 1.94;
 /// Chen & Cheatham's constant of helical buckling in vertical hole [1].
