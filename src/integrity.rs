@@ -42,7 +42,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::drillstring::Section;
 use crate::error::{Error, Result};
-use crate::mesh::Mesh;
 
 /// Lubinski's constant of the onset of sinusoidal buckling in vertical hole [1].
 const LUBINSKI_SINUSOIDAL: f64 = 1.94;
@@ -219,17 +218,21 @@ pub struct NodeLimits {
     pub utilisation: f64,
 }
 
-/// Limits at node `i` of `mesh` with effective force `force` [N]; `torque(seg)` is the
-/// torque carried by segment `seg` [N·m].
-pub fn node_limits(mesh: &Mesh, i: usize, force: f64, torque: impl Fn(usize) -> f64) -> NodeLimits {
-    let segments = [i.checked_sub(1), (i < mesh.segments()).then_some(i)];
-    let (p_in, p_out) = (mesh.inner_pressure[i], mesh.annular_pressure[i]);
+/// Limits at a node between the segments `adjacent` (the one above and the one below,
+/// where there is one, each with the torque it carries [N·m]) with effective force `force`
+/// [N], inner and annular pressure `(p_in, p_out)` [Pa] and the pipe's yield strength
+/// `yield_strength` [Pa].
+pub fn node_limits(
+    adjacent: [Option<(&SegmentLimits, f64)>; 2],
+    force: f64,
+    (p_in, p_out): (f64, f64),
+    yield_strength: f64,
+) -> NodeLimits {
     let (mut sinusoidal, mut helical, mut von_mises) = (f64::INFINITY, f64::INFINITY, 0.0f64);
-    for seg in segments.into_iter().flatten() {
-        let l = &mesh.seg_limits[seg];
+    for (l, torque) in adjacent.into_iter().flatten() {
         sinusoidal = sinusoidal.min(l.critical_sinusoidal);
         helical = helical.min(l.critical_helical);
-        von_mises = von_mises.max(l.von_mises(force, p_in, p_out, torque(seg)));
+        von_mises = von_mises.max(l.von_mises(force, p_in, p_out, torque));
     }
     let buckling = if -force >= helical {
         Buckling::Helical
@@ -244,6 +247,6 @@ pub fn node_limits(mesh: &Mesh, i: usize, force: f64, torque: impl Fn(usize) -> 
         buckling,
         margin: sinusoidal + force,
         von_mises,
-        utilisation: von_mises / mesh.yield_strength,
+        utilisation: von_mises / yield_strength,
     }
 }

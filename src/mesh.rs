@@ -32,7 +32,7 @@ use crate::drillstring::{DrillString, Section};
 use crate::error::{Error, Result, require_positive};
 use crate::fluid::Fluid;
 use crate::friction::{FrictionConfig, NormalForce};
-use crate::integrity::SegmentLimits;
+use crate::integrity::{NodeLimits, SegmentLimits, node_limits};
 use crate::limits::MAX_SEGMENTS;
 use crate::surge::{Surge, SurgeSegment, annulus_flow_constants};
 use crate::well::Well;
@@ -509,6 +509,20 @@ impl Mesh {
     /// Number of segments (the bit is node `segments()`).
     pub fn segments(&self) -> usize {
         self.seg_length.len()
+    }
+
+    /// Buckling and strength at node `i` ([`node_limits`] of the segments either side of
+    /// it) with effective force `force` [N]; `torque(seg)` is the torque carried by segment
+    /// `seg` [N·m].
+    pub fn node_limits(&self, i: usize, force: f64, torque: impl Fn(usize) -> f64) -> NodeLimits {
+        let adjacent = [i.checked_sub(1), (i < self.segments()).then_some(i)]
+            .map(|seg| seg.map(|seg| (&self.seg_limits[seg], torque(seg))));
+        node_limits(
+            adjacent,
+            force,
+            (self.inner_pressure[i], self.annular_pressure[i]),
+            self.yield_strength,
+        )
     }
 
     /// Contact force per length on segment `i` for effective force `force` and velocity `v`.

@@ -286,7 +286,7 @@ impl Simulation {
     /// `ecd_bit`, `ecd_shoe`, `bottom_hole_pressure`: a rheology pass over every segment),
     /// are computed on the first call after the state changed and kept.
     ///
-    /// [`node_limits`]: crate::integrity::node_limits
+    /// [`node_limits`]: crate::mesh::Mesh::node_limits
     pub fn outputs(&self) -> &Outputs {
         self.complete.get_or_init(|| {
             let mut outputs = self.outputs;

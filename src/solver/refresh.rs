@@ -11,7 +11,7 @@ use super::sweep::{
 use super::{Outputs, Profile, Simulation, integrate_displacement};
 use crate::bit::BitModel;
 use crate::friction::{FrictionModel, NodeFriction};
-use crate::integrity::{Buckling, NodeLimits, node_limits};
+use crate::integrity::{Buckling, NodeLimits};
 use crate::models::{rigid_string_forces_with, rigid_string_torques};
 use crate::rotation::TopDriveModel;
 use crate::surge::SurgeOutputs;
@@ -241,9 +241,9 @@ impl Simulation {
     }
 
     /// Fills the on-demand fields of `outputs`: the surge's (a pass over every segment,
-    /// [`Self::surge_profile`]) and the string limits' from a [`node_limits`] pass over
-    /// every node: the smallest buckling margin, any helical buckling, the largest
-    /// utilisation.
+    /// [`Self::surge_profile`]) and the string limits' from a
+    /// [`crate::mesh::Mesh::node_limits`] pass over every node: the smallest buckling
+    /// margin, any helical buckling, the largest utilisation.
     pub(super) fn add_on_demand_outputs(&self, outputs: &mut Outputs) {
         let (_, surge) = self.surge_profile();
         outputs.bottom_hole_pressure =
@@ -309,7 +309,8 @@ impl Simulation {
 
     /// Buckling and strength at node `i` at the current time.
     fn node_limits(&self, i: usize) -> NodeLimits {
-        node_limits(&self.mesh, i, self.node_force(i), |seg| self.torques[seg])
+        self.mesh
+            .node_limits(i, self.node_force(i), |seg| self.torques[seg])
     }
 
     /// Values along the string at the current time.
