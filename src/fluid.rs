@@ -26,6 +26,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_non_negative, require_positive};
 use crate::limits::MIN_NOZZLE_AREA_M2;
+use crate::rheology::HerschelBulkley;
 use model_kit::units::{INCH_M, PA_PER_PSI};
 
 /// Standpipe pressure rating [Pa]: 7500 psi (51.7 MPa), the working pressure of the
@@ -97,7 +98,7 @@ pub struct Fluid {
     /// Total flow area of the bit nozzles A_n [m²]; 0 = no bit pressure drop.
     pub bit_nozzle_area: f64,
     /// A float valve closes the string's lower end: the pipe's motion sends all the mud it
-    /// displaces up the annulus ([`crate::surge`]); false (the default): open end, the
+    /// displaces up the annulus (the `surge` module); false (the default): open end, the
     /// displaced mud splits between bore and annulus while the pumps are off.
     pub float_valve: bool,
     /// Fann 35 dial reading at 600 rpm [1]; > 0: the surge's mud is the API RP 13D
@@ -178,12 +179,7 @@ impl Fluid {
             ));
         }
         if self.fann_600 > 0.0 {
-            crate::surge::HerschelBulkley::from_fann(
-                self.fann_600,
-                self.fann_300,
-                self.fann_6,
-                self.fann_3,
-            )?;
+            HerschelBulkley::from_fann(self.fann_600, self.fann_300, self.fann_6, self.fann_3)?;
         } else if let Some((name, value)) = [
             ("fann_300", self.fann_300),
             ("fann_6", self.fann_6),
@@ -235,6 +231,19 @@ impl Fluid {
         let axial = 2.0 * std::f64::consts::PI * mu / (rh / rp).ln();
         let torsional = 4.0 * std::f64::consts::PI * mu * rp * rp * rh * rh / (rh * rh - rp * rp);
         (axial, torsional)
+    }
+
+    /// The mud's rheology: Herschel-Bulkley from its Fann readings when `fann_600` > 0,
+    /// else its Bingham plastic of `plastic_viscosity` and `yield_point`.
+    pub fn rheology(&self) -> Result<HerschelBulkley> {
+        if self.fann_600 > 0.0 {
+            HerschelBulkley::from_fann(self.fann_600, self.fann_300, self.fann_6, self.fann_3)
+        } else {
+            Ok(HerschelBulkley::bingham(
+                self.plastic_viscosity,
+                self.yield_point,
+            ))
+        }
     }
 
     /// Density of the mud the string sits in (0 when the fluid is disabled) [kg/m³].

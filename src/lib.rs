@@ -23,6 +23,7 @@ pub mod mesh;
 pub mod models;
 pub mod profile_arrays;
 mod profiles;
+pub mod rheology;
 pub mod rotation;
 pub mod scenario;
 pub mod solver;

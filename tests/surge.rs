@@ -10,7 +10,7 @@ mod common;
 use std::f64::consts::{FRAC_PI_4, PI};
 
 use common::{build, exact_annulus_gradient, frictionless, surge_at_speed, vertical};
-use dynamic_torque_drag::surge::{HerschelBulkley, PA_PER_FANN_DIAL};
+use dynamic_torque_drag::rheology::{HerschelBulkley, PA_PER_FANN_DIAL};
 use dynamic_torque_drag::{FrictionModel, ModelConfig};
 use model_kit::units::{GRAVITY_M_S2, INCH_M, PA_PER_PSI};
 
@@ -350,7 +350,7 @@ fn ecd_at_the_shoe_reads_the_annulus_there() {
 
 #[test]
 fn yield_stress_fades_below_the_lowest_fann_shear_rate() {
-    use dynamic_torque_drag::surge::{Conduit, FANN_3_SHEAR_RATE};
+    use dynamic_torque_drag::rheology::{Conduit, FANN_3_SHEAR_RATE};
     // The paper's mud in a 5 in × 8½ in annulus (D = 0.0889 m): the slot formula without
     // regularization is 4/D (1.5 YP + PV 12 v/D); at 0.5 m/s (γ̇_w = 67 1/s) the fade
     // 1 − exp(−γ̇_w/5.11) is 1 − 2e-6, at 1 mm/s (γ̇_w = 0.13 1/s) it is 0.026.

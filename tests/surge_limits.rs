@@ -9,7 +9,7 @@ mod common;
 
 use common::{build, rigid_vertical, surge_at_speed};
 use dynamic_torque_drag::drillstring::Section;
-use dynamic_torque_drag::surge::{Conduit, FLOW_INDEX_RANGE, HerschelBulkley, PA_PER_FANN_DIAL};
+use dynamic_torque_drag::rheology::{Conduit, FLOW_INDEX_RANGE, HerschelBulkley, PA_PER_FANN_DIAL};
 use model_kit::units::INCH_M;
 
 /// Wall shear rate of the Fann 35 at 300 rpm [1/s].
