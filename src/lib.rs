@@ -27,6 +27,7 @@ pub mod rheology;
 pub mod rotation;
 pub mod scenario;
 pub mod solver;
+pub mod station;
 pub mod surge;
 pub mod survey;
 pub mod variables;

@@ -1,5 +1,5 @@
 //! Survey files read into stations: the bounds every station is checked against (shared
-//! by the CSV table of [`crate::well`] and the WITSML reader), and WITSML `trajectory`
+//! by the CSV table of the `well` module and the WITSML reader), and WITSML `trajectory`
 //! XML (1.4.1, and 2.0's PascalCase spelling of the same elements) with the `uom` of every
 //! value, the tie-in station, and the survey company's own positions (`tvd`, `dispNs`,
 //! `dispEw`) kept to check our minimum curvature against.
@@ -15,7 +15,7 @@ use crate::error::{Error, Result};
 use crate::limits::{
     MAX_ABS_AZIMUTH_DEG, MAX_CURVATURE_PER_M, MAX_MEASURED_DEPTH_M, MAX_SURVEY_STATIONS,
 };
-use crate::well::{Station, Well, dogleg, tangent};
+use crate::station::{Station, check_stations, dogleg, positions, tangent};
 
 /// Largest distance [m] between a tie-in station below the surface and the point straight
 /// below the wellhead at TVD = MD for the hole above it to be taken as vertical.
@@ -317,7 +317,8 @@ impl Trajectory {
     /// Our minimum-curvature positions of the stations (from the first) against the
     /// file's `dispNs`, `dispEw`, `tvd` at every station that gives all three.
     pub fn position_check(&self) -> Result<PositionCheck> {
-        let ours = Well::from_stations(self.stations.clone())?.station_positions();
+        check_stations(&self.stations)?;
+        let ours = positions(&self.stations);
         let mut check = PositionCheck {
             stations: 0,
             largest: Vector3::zeros(),

@@ -19,11 +19,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_non_negative, require_positive};
 use crate::limits::{MAX_SURVEY_STATIONS, read_input_file};
+use crate::station::{SMALL_DOGLEG_RAD, Station, check_stations, dogleg, positions, tangent};
 use crate::survey::{self, Field};
-
-/// Dogleg below which sin(x d)/sin(d) is taken from its Taylor series [rad] (the error of
-/// the series, O(d⁴), is below rounding there).
-const SMALL_DOGLEG_RAD: f64 = 1e-4;
 
 /// Which well: the paper's profile (vertical to the kick-off, constant-radius build, hold
 /// to TD) or, when `survey_file` is given, a survey table.
@@ -75,17 +72,6 @@ impl Default for WellConfig {
     }
 }
 
-/// One survey station.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Station {
-    /// Measured depth [m].
-    pub md: f64,
-    /// Inclination from vertical [rad].
-    pub inclination: f64,
-    /// Azimuth from north [rad].
-    pub azimuth: f64,
-}
-
 /// Local geometry of the well at one measured depth.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Frame {
@@ -110,15 +96,6 @@ pub struct Well {
     stations: Vec<Station>,
 }
 
-/// Unit tangent (north, east, down) at `inclination` and `azimuth` [rad].
-pub(crate) fn tangent(inclination: f64, azimuth: f64) -> Vector3<f64> {
-    Vector3::new(
-        inclination.sin() * azimuth.cos(),
-        inclination.sin() * azimuth.sin(),
-        inclination.cos(),
-    )
-}
-
 /// sin(x d) / sin(d) for x in [0, 1], continuous down to d = 0 (where it is x).
 fn arc_weight(x: f64, dogleg: f64) -> f64 {
     if dogleg < SMALL_DOGLEG_RAD {
@@ -128,37 +105,10 @@ fn arc_weight(x: f64, dogleg: f64) -> f64 {
     }
 }
 
-/// Angle between two unit tangents [rad], as atan2(|t₁ × t₂|, t₁ · t₂).
-pub(crate) fn dogleg(t1: &Vector3<f64>, t2: &Vector3<f64>) -> f64 {
-    t1.cross(t2).norm().atan2(t1.dot(t2))
-}
-
 impl Well {
     /// Builds a well from stations (MD strictly increasing from 0).
     pub fn from_stations(stations: Vec<Station>) -> Result<Self> {
-        if stations.len() < 2 {
-            return Err(Error::param(
-                "survey",
-                format!("{} stations", stations.len()),
-                "needs at least 2 stations",
-            ));
-        }
-        if stations[0].md != 0.0 {
-            return Err(Error::param(
-                "survey md",
-                stations[0].md,
-                "the first station must be at MD 0 (surface)",
-            ));
-        }
-        for pair in stations.windows(2) {
-            if pair[1].md.partial_cmp(&pair[0].md) != Some(std::cmp::Ordering::Greater) {
-                return Err(Error::param(
-                    "survey md",
-                    pair[1].md,
-                    "measured depths must increase strictly",
-                ));
-            }
-        }
+        check_stations(&stations)?;
         Ok(Well { stations })
     }
 
@@ -312,26 +262,9 @@ impl Well {
     }
 
     /// Position of every station by the minimum-curvature method [m]: north, east and TVD
-    /// from the first station (each interval an arc: the mean of its end tangents times
-    /// ΔMD and the ratio factor tan(d/2) / (d/2), 1 + d²/12 for small doglegs d).
+    /// from the first station ([`positions`]).
     pub fn station_positions(&self) -> Vec<Vector3<f64>> {
-        let mut position = Vector3::zeros();
-        let mut out = vec![position];
-        for w in self.stations.windows(2) {
-            let (t1, t2) = (
-                tangent(w[0].inclination, w[0].azimuth),
-                tangent(w[1].inclination, w[1].azimuth),
-            );
-            let d = dogleg(&t1, &t2);
-            let ratio = if d < SMALL_DOGLEG_RAD {
-                1.0 + d * d / 12.0
-            } else {
-                (0.5 * d).tan() / (0.5 * d)
-            };
-            position += (t1 + t2) * (0.5 * (w[1].md - w[0].md) * ratio);
-            out.push(position);
-        }
-        out
+        positions(&self.stations)
     }
 
     /// Measured depth of the last station [m].
