@@ -16,6 +16,9 @@ use crate::mesh::Mesh;
 use crate::rotation::RotationConfig;
 use crate::well::{Well, WellConfig};
 
+/// Length of a stand by default: three range-2 joints of about 9.3 m [m].
+pub const DEFAULT_STAND_LENGTH_M: f64 = 28.0;
+
 /// The string: inline sections (bit first) or a string-table CSV.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -32,8 +35,8 @@ pub struct StringConfig {
     pub steel_density: f64,
     /// Minimum yield strength of the pipe grade [Pa] (von Mises utilisation).
     pub yield_strength: f64,
-    /// Length of one stand [m]: what a connection takes off or adds at the top
-    /// ([`crate::connection`]).
+    /// Length of one stand [m]: what a connection (the `connection` module) takes off or
+    /// adds at the top.
     pub stand_length: f64,
 }
 
@@ -47,7 +50,7 @@ impl Default for StringConfig {
             bit_depth: 0.0,
             steel_density: STEEL_DENSITY_KG_M3,
             yield_strength: G105_YIELD_STRENGTH_PA,
-            stand_length: crate::connection::DEFAULT_STAND_LENGTH_M,
+            stand_length: DEFAULT_STAND_LENGTH_M,
         }
     }
 }
@@ -159,7 +162,7 @@ impl ModelConfig {
 
     /// [`Self::mesh`] of the string with `removed` m of pipe taken off its top since the
     /// start (negative: added), its top section cut into the segments `top` (lengths top
-    /// down) if given ([`crate::connection`]).
+    /// down) if given (a connection's re-meshing, the `connection` module).
     pub fn mesh_with_top(&self, base: &Path, removed: f64, top: Option<&[f64]>) -> Result<Mesh> {
         self.friction.validate()?;
         let well = Well::from_config(&self.well, base)?;

@@ -10,8 +10,6 @@ use crate::error::{Error, Result};
 use crate::solver::Simulation;
 use crate::well::Well;
 
-/// Length of a stand by default: three range-2 joints of about 9.3 m [m].
-pub const DEFAULT_STAND_LENGTH_M: f64 = 28.0;
 /// Valid stand lengths [m]: a single range-1 joint (about 5.5 m) to three range-3 joints
 /// (about 45 m), with margin.
 pub const STAND_LENGTH_RANGE_M: (f64, f64) = (1.0, 50.0);

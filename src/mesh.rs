@@ -197,7 +197,7 @@ impl Mesh {
 
     /// [`Self::new`] with the top section cut into the segments `top` (lengths top down,
     /// summing to that section's length) instead of equal ones: the mesh of a string whose
-    /// top changed at a connection, the nodes below kept ([`crate::connection`]).
+    /// top changed at a connection, the nodes below kept (the `connection` module).
     pub fn with_top_segments(
         well: &Well,
         string: &DrillString,

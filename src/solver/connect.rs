@@ -2,7 +2,7 @@
 //! state carried over to the mesh of a string that lost or gained pipe at its top.
 //!
 //! How the state is carried over. The material below the connection keeps its nodes
-//! ([`crate::connection::top_segments_after`]), each where it is in the hole and at its
+//! (`connection::top_segments_after`, the caller's), each where it is in the hole and at its
 //! velocity, with its friction state; only the reference moves: a node whose unstretched
 //! depth was `md` is now at `md − change` (`change` > 0 taken off, < 0 added), so its
 //! displacement grows by `change`, and the well's geometry, pressures and buoyancy are
