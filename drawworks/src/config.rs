@@ -15,7 +15,7 @@ model_kit::enumeration! {
         /// The driller's lever: the `hook_speed_command` input.
         #[default]
         SpeedCommand = ("speed_command", "The driller's lever: hook_speed_command"),
-        /// The autodriller ([`crate::model`]): pays out line to hold the `wob_setpoint` input
+        /// The autodriller (the `model`'s): pays out line to hold the `wob_setpoint` input
         /// with the WOB it infers at surface, never faster than `rop_limit`.
         Autodriller = (
             "autodriller",
@@ -32,13 +32,13 @@ model_kit::enumeration! {
         #[default]
         None = ("none", "None: the hook moves with the rig floor"),
         /// A gas spring (passive compensator) between the travelling block and the hook
-        /// ([`crate::model`]): the hook hangs on it, the block follows the floor.
+        /// (the `model`'s): the hook hangs on it, the block follows the floor.
         Passive = (
             "passive",
             "A gas spring between travelling block and hook (compensator_*)"
         ),
         /// The drum pays out and spools in against the measured heave through a loop with a
-        /// measurement lag and a bandwidth, within the motor's limits ([`crate::model`]).
+        /// measurement lag and a bandwidth, within the motor's limits (the `model`'s).
         Active = (
             "active",
             "The drum against the measured heave (heave_measurement_lag, heave_compensation_bandwidth), within the motor's limits"
@@ -116,8 +116,8 @@ pub struct DrawworksConfig {
     /// slide within a few degrees of sheave rotation.
     pub sheave_friction_travel: f64,
     /// Largest internal time step [s]. The model also stays below a tenth of the inverse
-    /// of its fastest rate (block on line, line damping, speed loop); see
-    /// [`crate::Drawworks::internal_step`].
+    /// of its fastest rate (block on line, line damping, speed loop); see the model's
+    /// `Drawworks::internal_step`.
     pub max_substep: f64,
     /// Who sets the hook speed.
     pub control_mode: ControlMode,

@@ -8,7 +8,7 @@ pub enum Error {
     /// A parameter is outside its allowed range.
     #[error("invalid drawworks parameter `{name}` = {value}: {allowed}")]
     InvalidParameter {
-        /// Parameter name, as in [`crate::DrawworksConfig`] and the FMU.
+        /// Parameter name, as in the configuration (`DrawworksConfig`) and the FMU.
         name: &'static str,
         /// The refused value, formatted.
         value: String,

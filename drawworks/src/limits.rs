@@ -1,5 +1,6 @@
 //! The bounds of the drawworks' inputs and of its sub-step, below both the model that
-//! enforces them and the declaration that publishes them ([`crate::variables`]).
+//! enforces them and the declaration that publishes them (the modules `model` and
+//! `variables`, which use this one).
 
 use model_kit::Range;
 

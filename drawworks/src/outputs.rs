@@ -1,5 +1,5 @@
-//! What the drawworks reports, below both the model that computes it ([`crate::model`])
-//! and the declaration that publishes it ([`crate::variables`]).
+//! What the drawworks reports, below both the model that computes it and the declaration
+//! that publishes it (the modules `model` and `variables`, which use this one).
 
 use serde::{Deserialize, Serialize};
 
