@@ -52,8 +52,11 @@ fn structure(xml: &str) -> Structure {
     Structure { inputs, initial }
 }
 
-/// The connections of a `SystemStructure.ssd`: (from component, output, to component, input).
-fn connections(ssd: &str) -> Vec<(String, String, String, String)> {
+/// A connection of an SSP system: (from component, output, to component, input).
+type Link = (String, String, String, String);
+
+/// The connections of a `SystemStructure.ssd`.
+fn connections(ssd: &str) -> Vec<Link> {
     ssd.lines()
         .filter(|l| l.contains("<ssd:Connection "))
         .map(|l| {
@@ -70,10 +73,7 @@ fn connections(ssd: &str) -> Vec<(String, String, String, String)> {
 
 /// A cycle of the initialization graph of `system` (component -> structure), as the
 /// variables along it, or `None`.
-fn initialization_loop(
-    system: &HashMap<&str, Structure>,
-    links: &[(String, String, String, String)],
-) -> Option<Vec<String>> {
+fn initialization_loop(system: &HashMap<&str, Structure>, links: &[Link]) -> Option<Vec<String>> {
     // Edges: known -> unknown within an FMU, output -> input along a connection.
     let mut edges: HashMap<String, Vec<String>> = HashMap::new();
     for (component, s) in system {
@@ -124,11 +124,7 @@ fn initialization_loop(
 }
 
 /// Each SSP system's components, by the FMU their `source` names.
-fn systems() -> Vec<(
-    String,
-    HashMap<&'static str, Structure>,
-    Vec<(String, String, String, String)>,
-)> {
+fn systems() -> Vec<(String, HashMap<&'static str, Structure>, Vec<Link>)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let string = dynamic_torque_drag_fmu::model_description::DESCRIPTION.model_description_xml();
     let drawworks = drawworks_fmu::model_description::DESCRIPTION.model_description_xml();
