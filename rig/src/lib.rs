@@ -351,9 +351,11 @@ impl Rig {
         Ok(())
     }
 
-    /// The string's top in the block's frame [m, + down]: where the block latches it.
+    /// The string's top [m, + down, 0 at the start], in the frame of the block's
+    /// `hook_displacement`: where the elevator meets it. (The block hanging the string is
+    /// `hook_offset` below it, the gap the elevator latched with.)
     pub fn string_top(&self) -> f64 {
-        self.string.outputs_without_on_demand().hook_displacement + self.hook_offset
+        self.string.outputs_without_on_demand().hook_displacement
     }
 
     /// Advances both models by one coupling step `dt` (at most the string's time step).

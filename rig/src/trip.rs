@@ -5,10 +5,15 @@
 //! (hoist the empty block, make up the stand, latch, pick up, lower, set the slips).
 //!
 //! The driller ([`TripDriller`]) acts on what the rig shows: lift-off (the block rising
-//! while the elevator is latched on the string in the slips) pulls the slips, and the string's top (or
-//! the empty block) is brought to its mark on a speed profile that decelerates at a
-//! constant rate to `creep_speed` and stops on the mark. Every discrete action is logged
-//! with its time ([`Event`]), so that a co-simulation master can replay the same sequence.
+//! while the elevator is latched on the string in the slips) pulls the slips, and the
+//! string (or the empty block) is brought to its mark on a speed profile that decelerates
+//! at a constant rate to `creep_speed` and stops on the mark. The marks are where things
+//! are in the hole, not where the block is: out, the next tool joint (the pipe a stand
+//! below the top, stretched as it hangs) at the rotary table; in, the new top at the table;
+//! the empty block at the string's top (or the stand's), moved back to it at creep speed
+//! if the drive or the brake let it run past ([`Phase::Spot`]). Every discrete action is
+//! logged with its time ([`Event`]), so that a co-simulation master can replay the same
+//! sequence.
 
 use std::path::Path;
 
@@ -132,6 +137,11 @@ impl Trip {
     }
 }
 
+/// How far the empty block may stop from its mark, the string's (or the stand's) top,
+/// before the driller moves it back [m]: the elevator is latched at the tool joint, not
+/// wherever the block ran to.
+pub const SPOT_TOLERANCE_M: f64 = 0.01;
+
 /// One step of the driller's sequence.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -150,8 +160,12 @@ pub enum Phase {
     Unlatch,
     /// In the slips: break out and rack back, or pick up and make up a stand.
     Connection,
-    /// The empty block travels to the string's top.
+    /// The empty block travels to the string's top (tripping in: to the stand's).
     MoveBlock,
+    /// Brake set where the empty block stopped. Off its mark by more than
+    /// [`SPOT_TOLERANCE_M`] (the drive or the brake let it run past), it moves back to it
+    /// at creep speed ([`Phase::MoveBlock`] again) before the elevator is latched.
+    Spot,
     /// The trip is over.
     Done,
 }
@@ -213,7 +227,8 @@ pub struct TripDriller {
     stand: u32,
     /// The string's top in the slips at the start, in the block's frame [m]: the rotary table.
     table: f64,
-    /// Where the moving thing (string top or block) must stop [m, block frame].
+    /// Where the moving thing must stop [m, block frame]: travelling, the table for the next
+    /// tool joint (out) or the new top (in); the block, the string's or the stand's top.
     mark: f64,
     lifted: Option<f64>,
     /// Direction the block travels to its mark [+1 down, −1 up].
@@ -280,7 +295,6 @@ impl TripDriller {
         self.since = t;
         let out = self.trip.direction == TripDirection::Out;
         self.mark = match phase {
-            Phase::Travel if out => self.table - self.stand_length,
             Phase::Travel => self.table,
             Phase::MoveBlock if out => rig.string_top(),
             Phase::MoveBlock => rig.string_top() - self.stand_length,
@@ -363,7 +377,14 @@ impl TripDriller {
                 }
             }
             Phase::Travel => {
-                let remaining = (self.mark - rig.string_top()) * string_way;
+                // Out: the next tool joint, a stand below the top, comes to the table (the
+                // stand above it as long as it hangs stretched); in: the new top.
+                let at = if out {
+                    rig.string.position_below_top(self.stand_length)
+                } else {
+                    rig.string_top()
+                };
+                let remaining = (self.mark - at) * string_way;
                 if remaining <= 0.0 {
                     self.record.stop_time = t;
                     self.enter(Phase::Stop, t, rig);
@@ -419,14 +440,22 @@ impl TripDriller {
                 let way = self.way;
                 let remaining = (self.mark - block) * way;
                 if remaining <= 0.0 {
-                    if out {
+                    self.enter(Phase::Spot, t, rig);
+                } else {
+                    hook_speed = way * self.travel_speed(trip.block_speed, elapsed, remaining);
+                }
+            }
+            Phase::Spot => {
+                if elapsed >= trip.settle_time {
+                    let block = rig.drawworks.outputs().hook_displacement;
+                    if (block - self.mark).abs() > SPOT_TOLERANCE_M {
+                        self.enter(Phase::MoveBlock, t, rig);
+                    } else if out {
                         rig.in_slips = true;
                         self.enter(Phase::Latch, t, rig);
                     } else {
                         self.enter(Phase::Connection, t, rig);
                     }
-                } else {
-                    hook_speed = way * self.travel_speed(trip.block_speed, elapsed, remaining);
                 }
             }
             Phase::Done => {}

@@ -49,6 +49,18 @@ impl Simulation {
         self.state.top_removed
     }
 
+    /// Where the pipe `length` m (unstretched) below the string's top is now, in the hook's
+    /// frame (the top's `hook_displacement`) [m, + down]: the tool joint a stand below the
+    /// top, which a driller stops at the rotary table. Beyond the bit: the bit's.
+    pub fn position_below_top(&self, length: f64) -> f64 {
+        let (md, u) = (&self.mesh.node_md, &self.state.displacement);
+        let n = md.len() - 1;
+        let j = md.partition_point(|&m| m <= length).clamp(1, n) - 1;
+        let w = ((length - md[j]) / (md[j + 1] - md[j])).clamp(0.0, 1.0);
+        let along = md[j] + w * (md[j + 1] - md[j]);
+        along + u[j] + w * (u[j + 1] - u[j])
+    }
+
     /// Segment lengths of the top section, top down [m].
     pub fn top_segments(&self) -> &[f64] {
         &self.mesh.seg_length[..self.mesh.top_section_segments]
