@@ -23,6 +23,14 @@
 //!   brake engaged the drive is off (τ_m = 0) and its integral holds the load torque, so
 //!   that releasing the brake hands the load to the motor without a jump (as AC drives
 //!   prove torque before opening the brake).
+//! - Active heave compensation: the hook offset follows the measured heave through the
+//!   loop's lag and bandwidth, the drum's reference speed gets its rate and the motor its
+//!   inertia feed-forward `J ω̇_ref`, and, as on the drives of active-heave-compensated
+//!   drawworks, a load-torque feed-forward `r F_fast` from the measured fast-line tension:
+//!   the tension of the current sheave friction state (the dead-line load cell's reading
+//!   through the tackle for the direction the line runs, [`crate::tackle`]), so that its
+//!   jump between the hoisting and the lowering split at each reversal of the drum is not
+//!   left to the speed loop (whose integral then holds only what the feed-forwards miss).
 //! - Autodriller (`control_mode = autodriller`, as the WOB-mode autodrillers of land rigs):
 //!   the driller's lever is replaced by `v_cmd = clamp(K_p e + K_i ∫e dt, 0, rop_limit)`
 //!   with `e = wob_setpoint − surface_wob`, the integral running only on bottom (after
@@ -111,7 +119,8 @@ pub struct State {
     pub drum_speed: f64,
     /// Line stretch seen at the hook in the initial equilibrium [m].
     pub initial_stretch: f64,
-    /// Integral term of the speed loop, as drum torque [N·m].
+    /// Integral term of the speed loop, as drum torque [N·m] (active: beyond the load
+    /// feed-forward).
     pub speed_integral: f64,
     /// Motor torque applied in the last sub-step [N·m, motor shaft].
     pub motor_torque: f64,
@@ -342,9 +351,14 @@ impl Drawworks {
         } else {
             (0.0, 0.0)
         };
+        // Active: the load feed-forward carries the load, the integral none of it.
+        let integral = match c.heave_compensation {
+            HeaveCompensation::Active => 0.0,
+            _ => needed,
+        };
         self.state = State {
             initial_stretch: total / c.line_stiffness,
-            speed_integral: needed,
+            speed_integral: integral,
             brake_torque: needed,
             filtered_hook_load: total,
             tare: total,
@@ -594,23 +608,27 @@ impl Drawworks {
         s.hook_speed_command = command;
 
         // Active: the hook offset follows the measured heave through 1/(1 + s/ω_b); the
-        // drum gets its rate on top of the driller's command and its acceleration as an
-        // inertia feed-forward.
-        let (offset_rate, feed_forward) = if active {
+        // drum gets its rate on top of the driller's command, its acceleration as an
+        // inertia feed-forward and the measured load torque as a load feed-forward.
+        let (offset_rate, feed_forward, load_feed_forward) = if active {
             let wb = c.heave_compensation_bandwidth;
             let rate = wb * (measured.0 - s.initial_heave - s.compensation_offset);
             let acceleration = wb * (measured.1 - rate);
             s.compensation_offset += rate * dt;
-            (rate, -c.drum_inertia * n * acceleration / r)
+            (
+                rate,
+                -c.drum_inertia * n * acceleration / r + load_torque,
+                load_torque,
+            )
         } else {
-            (0.0, 0.0)
+            (0.0, 0.0, 0.0)
         };
 
         // Motor and speed loop.
         let motor_speed = s.drum_speed * c.gear_ratio;
         let mut saturated = None;
         let motor_torque = if inputs.brake_engaged {
-            s.speed_integral = load_torque;
+            s.speed_integral = load_torque - load_feed_forward;
             0.0
         } else {
             if active {

@@ -6,9 +6,9 @@
 //! a little as the line's pull swings, the sheave friction turns with the fast line's
 //! travel, and the closed forms still hold (the drum's loop a stiff spring at wave
 //! frequencies): `none` passes the heave as the line alone does, `passive` follows the
-//! single-degree-of-freedom transmissibility of the hook on the gas spring. The active
-//! drum's residual with the default efficiency is measured and reported (its test in
-//! `tests/heave.rs` runs frictionless sheaves).
+//! single-degree-of-freedom transmissibility of the hook on the gas spring, and the active
+//! drum, whose drive feeds the measured fast-line tension forward, leaves the residual of
+//! its loop's lag and bandwidth (its test in `tests/heave.rs` runs frictionless sheaves).
 
 use std::f64::consts::TAU;
 
@@ -214,11 +214,12 @@ fn passive_follows_its_transmissibility_with_the_drum_on_its_speed_loop() {
 }
 
 #[test]
-fn active_residual_with_the_default_efficiency_is_reported() {
-    // The loop's first-order estimate |1 − e^{−iωτ}/(1 + iω/ω_b)| (tests/heave.rs asserts
-    // it within the 10 % with frictionless sheaves): measured here with the default
-    // efficiency, asserted only to stay within twice the estimate (the sheave friction's
-    // torque jump at each reversal of the drum is a disturbance the loop rejects).
+fn active_residual_with_the_default_efficiency_matches_the_loop() {
+    // The loop's first-order estimate |1 − e^{−iωτ}/(1 + iω/ω_b)| within the 10 %
+    // with the default efficiency, at three wave periods, as tests/heave.rs asserts it with
+    // frictionless sheaves: the drive's feed-forward of the measured fast-line tension
+    // takes the tension's jump at each reversal of the drum (hoisting vs lowering split,
+    // about 91 vs 59 kN here) out of what the speed loop must reject.
     let c = with_efficiency(HeaveCompensation::Active, DEFAULT_EFFICIENCY);
     for period in [8.0, 10.0, 14.0] {
         let w = TAU / period;
@@ -233,13 +234,23 @@ fn active_residual_with_the_default_efficiency_is_reported() {
         );
         let closed = abs((1.0 - passed.0, -passed.1));
         let residual = abs(harmonic(&r.residual, w)) / 0.5;
+        let hook = abs(harmonic(&r.hook, w)) / 0.5;
+        let sigma = r.sheave_friction.iter().fold(0.0f64, |m, s| m.max(s.abs()));
         eprintln!(
-            "active, K {DEFAULT_EFFICIENCY}, T = {period} s: residual ours {residual:.4}, closed form {closed:.4} ({:+.1} %)",
-            100.0 * (residual / closed - 1.0)
+            "active, K {DEFAULT_EFFICIENCY}, T = {period} s: residual ours {residual:.4} ({:+.1} %), hook {hook:.4} ({:+.1} %), closed form {closed:.4}, largest |σ| {sigma:.3}",
+            100.0 * (residual / closed - 1.0),
+            100.0 * (hook / closed - 1.0)
         );
+        // The drum does reverse: the sheave friction turns over fully each half wave.
+        assert!(sigma > 0.99, "T = {period}: |σ| only {sigma}");
         assert!(
-            residual < 2.0 * closed,
+            (residual / closed - 1.0).abs() < 0.10,
             "T = {period}: {residual} vs {closed}"
         );
+        assert!(
+            (hook / closed - 1.0).abs() < 0.10,
+            "T = {period}: {hook} vs {closed}"
+        );
+        assert_eq!(r.warnings, 0, "T = {period}");
     }
 }
