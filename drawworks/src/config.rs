@@ -167,8 +167,8 @@ pub struct DrawworksConfig {
     /// drive's reaction) [s], a pure delay τ. 0.05 s.
     pub heave_measurement_lag: f64,
     /// Active: bandwidth ω_b of the compensation loop [rad/s]: the hook offset follows
-    /// the measured heave as `1/(1 + s/ω_b)`; the drum follows it with its speed loop and
-    /// an inertia feed-forward. 10 rad/s: a loop well above the wave frequencies (0.4-0.8
+    /// the measured heave as `1/(1 + s/ω_b)`; the drum follows it with its speed loop, an
+    /// inertia feed-forward and the measured fast-line tension's torque fed forward. 10 rad/s: a loop well above the wave frequencies (0.4-0.8
     /// rad/s).
     pub heave_compensation_bandwidth: f64,
 }
