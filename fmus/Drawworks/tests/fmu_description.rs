@@ -2,31 +2,28 @@
 //! README's Drawworks table are what the drawworks' declaration (`drawworks/src/variables.rs`)
 //! generates, and the declaration itself is consistent.
 
-use std::path::Path;
-
 use drawworks::variables::{BOOLEANS, Causality, INTEGERS, REALS, Values};
 use drawworks::{Drawworks, DrawworksConfig};
 use drawworks_fmu::model_description::DESCRIPTION;
-use test_support::{check_or_bless, check_or_bless_between};
+use test_support::FmuFiles;
+
+/// The FMU's generated files, checked in.
+const FILES: FmuFiles = FmuFiles {
+    dir: env!("CARGO_MANIFEST_DIR"),
+    name: "fmus/Drawworks",
+    declaration: "drawworks/src/variables.rs",
+    package: "drawworks_fmu",
+};
 
 #[test]
 fn checked_in_model_description_matches_the_variable_table() {
-    check_or_bless(
-        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml")),
-        &DESCRIPTION.model_description_xml(),
-        "fmus/Drawworks/modelDescription.xml drifted from drawworks/src/variables.rs: run `DTD_BLESS=1 cargo test --release -p drawworks_fmu --test fmu_description` and review the diff",
-    );
+    FILES.check_model_description(&DESCRIPTION.model_description_xml());
 }
 
 #[test]
 fn checked_in_fmi3_model_description_matches_the_variable_table() {
-    check_or_bless(
-        Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/fmi3/modelDescription.xml"
-        )),
+    FILES.check_fmi3_model_description(
         &drawworks_fmu::model_description::model_description_xml_fmi3(),
-        "fmus/Drawworks/fmi3/modelDescription.xml drifted from drawworks/src/variables.rs: run `DTD_BLESS=1 cargo test --release -p drawworks_fmu --test fmu_description` and review the diff",
     );
 }
 
@@ -40,12 +37,9 @@ fn fmi3_value_references_are_unique_across_all_variables() {
 
 #[test]
 fn readme_variable_table_matches_the_variable_table() {
-    check_or_bless_between(
-        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md")),
-        "<!-- variables table: generated from drawworks/src/variables.rs -->\n",
-        "<!-- end of the variables table -->\n",
+    FILES.check_readme_table(
+        "Drawworks variables table",
         &DESCRIPTION.variables_markdown(),
-        "README.md's Drawworks variables table drifted from drawworks/src/variables.rs: run `DTD_BLESS=1 cargo test --release -p drawworks_fmu --test fmu_description` and review the diff",
     );
 }
 

@@ -2,30 +2,27 @@
 //! the README's variables table are what the string model's declaration
 //! (`src/variables.rs`) generates, and the declaration itself is consistent.
 
-use std::path::Path;
-
 use dynamic_torque_drag::variables::{Causality, INTEGERS, REALS, Values};
 use dynamic_torque_drag_fmu::model_description::DESCRIPTION;
-use test_support::{check_or_bless, check_or_bless_between};
+use test_support::FmuFiles;
+
+/// The FMU's generated files, checked in.
+const FILES: FmuFiles = FmuFiles {
+    dir: env!("CARGO_MANIFEST_DIR"),
+    name: "fmus/DynamicTorqueDrag",
+    declaration: "src/variables.rs",
+    package: "dynamic_torque_drag_fmu",
+};
 
 #[test]
 fn checked_in_model_description_matches_the_variable_table() {
-    check_or_bless(
-        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml")),
-        &DESCRIPTION.model_description_xml(),
-        "fmus/DynamicTorqueDrag/modelDescription.xml drifted from src/variables.rs: run `DTD_BLESS=1 cargo test --release -p dynamic_torque_drag_fmu --test fmu_description` and review the diff",
-    );
+    FILES.check_model_description(&DESCRIPTION.model_description_xml());
 }
 
 #[test]
 fn checked_in_fmi3_model_description_matches_the_variable_table() {
-    check_or_bless(
-        Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/fmi3/modelDescription.xml"
-        )),
+    FILES.check_fmi3_model_description(
         &dynamic_torque_drag_fmu::model_description::model_description_xml_fmi3(),
-        "fmus/DynamicTorqueDrag/fmi3/modelDescription.xml drifted from src/variables.rs: run `DTD_BLESS=1 cargo test --release -p dynamic_torque_drag_fmu --test fmu_description` and review the diff",
     );
 }
 
@@ -39,13 +36,7 @@ fn fmi3_value_references_are_unique_across_all_variables() {
 
 #[test]
 fn readme_variable_table_matches_the_variable_table() {
-    check_or_bless_between(
-        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md")),
-        "<!-- variables table: generated from src/variables.rs -->\n",
-        "<!-- end of the variables table -->\n",
-        &DESCRIPTION.variables_markdown(),
-        "README.md's variables table drifted from src/variables.rs: run `DTD_BLESS=1 cargo test --release -p dynamic_torque_drag_fmu --test fmu_description` and review the diff",
-    );
+    FILES.check_readme_table("variables table", &DESCRIPTION.variables_markdown());
 }
 
 #[test]
