@@ -37,6 +37,11 @@ pub unsafe fn c_str(s: fmi2String) -> Option<String> {
     }
 }
 
+/// `text` as a C string, its NUL bytes (which C cannot carry) dropped.
+pub fn c_string(text: &str) -> CString {
+    CString::new(text.replace('\0', "")).unwrap_or_default()
+}
+
 /// Logger built from the importer's callbacks; the message goes through "%s".
 fn log_sink(functions: *const fmi2CallbackFunctions, name: &str) -> LogSink {
     // SAFETY: the importer keeps the callback struct alive for the instance's lifetime
@@ -45,11 +50,10 @@ fn log_sink(functions: *const fmi2CallbackFunctions, name: &str) -> LogSink {
         Some(f) => (f.logger, f.componentEnvironment as usize),
         None => (None, 0),
     };
-    let name = CString::new(name.replace('\0', "")).unwrap_or_default();
+    let name = c_string(name);
     Box::new(move |status, category, message| {
         if let Some(logger) = logger {
-            let category = CString::new(category.replace('\0', "")).unwrap_or_default();
-            let message = CString::new(message.replace('\0', "")).unwrap_or_default();
+            let (category, message) = (c_string(category), c_string(message));
             // SAFETY: a valid logger function from the importer.
             unsafe {
                 logger(
@@ -412,11 +416,7 @@ pub fn hand_out_strings<M: Model>(
     let status = slave.get_string(vrs, &mut values)?;
     let buffer = slave.string_buffer();
     buffer.clear();
-    buffer.extend(
-        values
-            .into_iter()
-            .map(|s| CString::new(s.replace('\0', "")).unwrap_or_default()),
-    );
+    buffer.extend(values.into_iter().map(|s| c_string(&s)));
     for (o, s) in out.iter_mut().zip(buffer.iter()) {
         *o = s.as_ptr();
     }

@@ -9,9 +9,9 @@
 #![allow(non_snake_case, clippy::missing_safety_doc, clippy::too_many_arguments)]
 // (The C signatures of FMI 3.0 set the number of arguments.)
 
-use std::ffi::{CStr, CString, c_char, c_void};
+use std::ffi::{CStr, c_char, c_void};
 
-use fmi2::entry::{self as core, c_str, guarded, slice, slice_mut, with_instance};
+use fmi2::entry::{self as core, c_str, c_string, guarded, slice, slice_mut, with_instance};
 use fmi2::resources::resource_folder;
 use fmi2::slave::{LogSink, Refusal, Status};
 
@@ -27,8 +27,7 @@ fn log_sink(logger: fmi3LogMessageCallback, environment: fmi3InstanceEnvironment
     let environment = environment as usize;
     Box::new(move |status, category, message| {
         if let Some(logger) = logger {
-            let category = CString::new(category.replace('\0', "")).unwrap_or_default();
-            let message = CString::new(message.replace('\0', "")).unwrap_or_default();
+            let (category, message) = (c_string(category), c_string(message));
             // SAFETY: a valid logger function from the importer.
             unsafe {
                 logger(
