@@ -21,12 +21,18 @@
 //! written in SI. Friction factors are the paper's Darcy factors (Eqs. 12-13), laminar
 //! 64/Re (pipe) or 96/Re (annulus) up to Re = 2000, Blasius 0.3164/Re^0.25 above 3000,
 //! linear interpolation in Re between.
+//!
+//! A mud given by its Fann readings (`fann_600` > 0) is the Herschel-Bulkley fluid of API
+//! RP 13D for the pumps' losses as for the surge (`HerschelBulkley::gradient` of the
+//! `rheology` module: generalised Reynolds number, laminar 16/Re_G, turbulent a/Re_G^b), so
+//! that the annulus the surge and the ECDs start from is the same mud's; the wall shear is
+//! the conduit's mean, D_h/4 times the gradient, as above.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_non_negative, require_positive};
 use crate::limits::MIN_NOZZLE_AREA_M2;
-use crate::rheology::HerschelBulkley;
+use crate::rheology::{Conduit, HerschelBulkley};
 use model_kit::units::{INCH_M, PA_PER_PSI};
 
 /// Standpipe pressure rating [Pa]: 7500 psi (51.7 MPa), the working pressure of the
@@ -101,9 +107,9 @@ pub struct Fluid {
     /// displaces up the annulus (the `surge` module); false (the default): open end, the
     /// displaced mud splits between bore and annulus while the pumps are off.
     pub float_valve: bool,
-    /// Fann 35 dial reading at 600 rpm [1]; > 0: the surge's mud is the API RP 13D
-    /// Herschel-Bulkley fluid of the four readings, 0 (the default): the Bingham plastic of
-    /// `plastic_viscosity` and `yield_point`.
+    /// Fann 35 dial reading at 600 rpm [1]; > 0: the mud (the pumps' losses and the surge)
+    /// is the API RP 13D Herschel-Bulkley fluid of the four readings, 0 (the default): the
+    /// Bingham plastic of `plastic_viscosity` and `yield_point`.
     pub fann_600: f64,
     /// Fann 35 dial reading at 300 rpm [1].
     pub fann_300: f64,
@@ -144,7 +150,8 @@ pub struct FlowLoss {
     pub pressure_gradient: f64,
     /// Wall shear stress τ_w = λ/4 · ρ v²/2 [Pa].
     pub wall_shear: f64,
-    /// Reynolds number with the Bingham apparent viscosity [1] (0 without flow).
+    /// Reynolds number with the Bingham apparent viscosity, or API RP 13D's generalised one
+    /// for a Herschel-Bulkley mud [1] (0 without flow).
     pub reynolds: f64,
 }
 
@@ -254,14 +261,14 @@ impl Fluid {
     /// Flow inside a pipe of inner diameter `id` (Eqs. 8, 10, 12).
     pub fn pipe_flow(&self, id: f64) -> FlowLoss {
         let area = std::f64::consts::FRAC_PI_4 * id * id;
-        self.flow(area, id, 6.0, 64.0)
+        self.flow(Conduit::Pipe, area, id, 6.0, 64.0)
     }
 
     /// Flow in the annulus between the hole and a pipe of outer diameter `od` (Eqs. 9, 11, 13).
     pub fn annular_flow(&self, od: f64) -> FlowLoss {
         let dh = self.hole_diameter - od;
         let area = std::f64::consts::FRAC_PI_4 * (self.hole_diameter.powi(2) - od * od);
-        self.flow(area, dh, 8.0, 96.0)
+        self.flow(Conduit::Annulus, area, dh, 8.0, 96.0)
     }
 
     /// Pressure drop and jet velocity of the bit nozzles (none when `bit_nozzle_area` is 0).
@@ -293,6 +300,7 @@ impl Fluid {
 
     fn flow(
         &self,
+        conduit: Conduit,
         area: f64,
         hydraulic_diameter: f64,
         yield_divisor: f64,
@@ -302,6 +310,19 @@ impl Fluid {
             return FlowLoss::default();
         }
         let velocity = self.pump_rate / area;
+        if self.fann_600 > 0.0 {
+            // A Herschel-Bulkley mud (the readings `validate` accepted; others never reach
+            // a model, and would leave the Bingham plastic below).
+            if let Ok(mud) = self.rheology() {
+                let (gradient, reynolds) =
+                    mud.gradient(conduit, velocity, hydraulic_diameter, self.mud_density);
+                return FlowLoss {
+                    pressure_gradient: gradient,
+                    wall_shear: 0.25 * hydraulic_diameter * gradient,
+                    reynolds,
+                };
+            }
+        }
         let apparent_viscosity = self.plastic_viscosity
             + self.yield_point * hydraulic_diameter / (yield_divisor * velocity);
         let reynolds = self.mud_density * velocity * hydraulic_diameter / apparent_viscosity;

@@ -740,7 +740,7 @@ pub static REALS: &[Variable<f64>] = &[
         "fann_600",
         1003,
         "1",
-        "Fann 35 dial reading at 600 rpm of the mud report; > 0: the surge's mud is the API RP 13D Herschel-Bulkley fluid of fann_600, fann_300, fann_6, fann_3 (power law with fann_6 = fann_3 = 0); 0 = the Bingham plastic of plastic_viscosity and yield_point; the dial reads 0-300",
+        "Fann 35 dial reading at 600 rpm of the mud report; > 0: the mud (the pumps' friction losses and the surge) is the API RP 13D Herschel-Bulkley fluid of fann_600, fann_300, fann_6, fann_3 (power law with fann_6 = fann_3 = 0); 0 = the Bingham plastic of plastic_viscosity and yield_point; the dial reads 0-300",
         Range::new(0.0, 300.0),
         |v| v.config.fluid.fann_600
     ),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{4950b294-47bc-8848-a039-52b779c4a0e7}"
+<fmiModelDescription fmiVersion="2.0" modelName="DynamicTorqueDrag" guid="{f947d668-1d03-8e30-8b55-a5c8556f908f}"
   description="Dynamic torque and drag of a drill string: hook displacement, WOB, top-drive speed and torque on bit in; hook load and surface torque out"
   generationTool="dynamic_torque_drag 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -286,7 +286,7 @@
     <ScalarVariable name="bit_nozzle_area" valueReference="137" causality="parameter" variability="fixed" initial="exact" description="Total flow area of the bit nozzles (0 = no bit pressure drop; bits have 2e-4 to 1.5e-3 m2, 0.3-2.3 in2); otherwise at least 2e-5 m2 (one 7/32-in nozzle, the smallest made) and at most 5e-3 m2 (six 1-1/4-in nozzles, beyond the largest bits)">
       <Real unit="m2" min="0" max="0.005" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fann_600" valueReference="1003" causality="parameter" variability="fixed" initial="exact" description="Fann 35 dial reading at 600 rpm of the mud report; &gt; 0: the surge's mud is the API RP 13D Herschel-Bulkley fluid of fann_600, fann_300, fann_6, fann_3 (power law with fann_6 = fann_3 = 0); 0 = the Bingham plastic of plastic_viscosity and yield_point; the dial reads 0-300">
+    <ScalarVariable name="fann_600" valueReference="1003" causality="parameter" variability="fixed" initial="exact" description="Fann 35 dial reading at 600 rpm of the mud report; &gt; 0: the mud (the pumps' friction losses and the surge) is the API RP 13D Herschel-Bulkley fluid of fann_600, fann_300, fann_6, fann_3 (power law with fann_6 = fann_3 = 0); 0 = the Bingham plastic of plastic_viscosity and yield_point; the dial reads 0-300">
       <Real unit="1" min="0" max="300" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="fann_300" valueReference="1004" causality="parameter" variability="fixed" initial="exact" description="Fann 35 dial reading at 300 rpm (below fann_600; used when fann_600 &gt; 0)">
