@@ -147,7 +147,17 @@ fn systems() -> Vec<(String, HashMap<&'static str, Structure>, Vec<Link>)> {
 #[test]
 fn no_ssp_system_has_an_initialization_loop() {
     for (folder, system, links) in systems() {
-        assert_eq!(links.len(), 3, "{folder}: the hook's three connections");
+        // The hook's three connections; the rig's trips add the slips' load.
+        let slips = folder == "rig";
+        assert_eq!(links.len(), 3 + usize::from(slips), "{folder}: {links:?}");
+        let slips_link = links.iter().any(|(a, out, b, inp)| {
+            (a.as_str(), out.as_str(), b.as_str(), inp.as_str())
+                == ("string", "slips_load", "drawworks", "slips_load")
+        });
+        assert_eq!(
+            slips_link, slips,
+            "{folder}: string.slips_load -> drawworks.slips_load"
+        );
         assert_eq!(initialization_loop(&system, &links), None, "{folder}");
     }
 }
