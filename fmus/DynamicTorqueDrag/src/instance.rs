@@ -68,9 +68,15 @@ pub struct Instance {
 }
 
 impl Instance {
+    /// Builds the model at static equilibrium, in the slips if `in_slips` is set: the
+    /// initial outputs a master reads in initialization mode are then those of a string in
+    /// the slips (`hook_load` 0, `slips_load` the string), so that a drawworks initialized
+    /// from them carries its block alone, as the string's weight is on the slips.
     fn build(&mut self) -> Result<(), Error> {
         let base = self.resources.clone().unwrap_or_else(|| PathBuf::from("."));
-        self.sim = Some(self.values.config.build(&base, self.values.wob)?);
+        let mut sim = self.values.config.build(&base, self.values.wob)?;
+        sim.set_slips(self.values.in_slips);
+        self.sim = Some(sim);
         self.publish();
         Ok(())
     }
@@ -175,10 +181,6 @@ impl fmi2::Model for Instance {
         self.build().map_err(|e| e.to_string())?;
         self.values.hook_offset = self.values.hook_displacement;
         self.values.stands_removed = 0;
-        if self.values.in_slips {
-            self.sim.as_mut().expect("just built").set_slips(true);
-            self.publish();
-        }
         self.standpipe = StandpipeWatch::default();
         self.watch_standpipe();
         Ok(())

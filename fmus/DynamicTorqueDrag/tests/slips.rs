@@ -120,3 +120,30 @@ fn a_negative_stand_length_is_refused() {
     assert_eq!(fmu.set_real(&[1102], &[-28.0]), ERROR);
     assert!(take_log().join("\n").contains("stand_length"));
 }
+
+#[test]
+fn a_string_set_in_the_slips_before_initialization_shows_it_in_initialization_mode() {
+    // A master (libcosim) reads the initial outputs in initialization mode and hands the
+    // hook load to the drawworks, which starts in equilibrium with it: in the slips that
+    // must be 0, the string's weight on the slips (it was the whole string before).
+    let fmu = Fmu::<Dtd>::new(None);
+    assert_eq!(fmu.setup(0.0, None), OK);
+    assert_eq!(fmu.set_boolean(&[IN_SLIPS], &[1]), OK);
+    assert_eq!(fmu.enter(), OK);
+    let hook = real(&fmu, HOOK_LOAD);
+    let held = real(&fmu, SLIPS_LOAD);
+    assert_eq!(hook, 0.0, "the hook load in initialization mode");
+    assert_eq!(fmu.exit(), OK);
+    assert_eq!(real(&fmu, HOOK_LOAD), 0.0);
+    assert_eq!(
+        real(&fmu, SLIPS_LOAD),
+        held,
+        "the same load on the slips after it"
+    );
+    let free = Fmu::<Dtd>::initialized(None, 0.0, &[]);
+    assert_eq!(
+        held,
+        real(&free, HOOK_LOAD),
+        "the slips carry what the hook would"
+    );
+}
