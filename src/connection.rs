@@ -21,12 +21,16 @@ pub const MAX_STANDS: i32 = 1000;
 /// the top (negative: added) of a top section cut into `top`. Taking off: the nodes below
 /// the new top are kept, the first of them dropped if the pipe left above it would be
 /// shorter than the segment it ended (so the new top segment is one to two segments long
-/// and the time step the mesh allows stays). Adding: the
-/// new pipe in equal segments of at most `segment_length` above the old ones. `None` when
+/// and the time step the mesh allows stays). Adding: the new pipe in the fewest equal
+/// segments of at least `segment_length` (one if shorter) above the old ones (28 m on 9 m:
+/// three of 9.33 m). Never shorter segments above longer ones: four of 7 m on the 9 m mesh
+/// made a grid mode above the 9 m mesh's highest frequency, held in the top stand and
+/// undamped, which a co-simulation master's coupling at the hook pumped until the hook load
+/// turned negative (docs/rig.md §11). `None` when
 /// the change leaves no segment.
 pub fn top_segments_after(top: &[f64], change: f64, segment_length: f64) -> Option<Vec<f64>> {
     if change < 0.0 {
-        let count = (-change / segment_length - 1e-9).ceil().max(1.0) as usize;
+        let count = (-change / segment_length + 1e-9).floor().max(1.0) as usize;
         let mut segments = vec![-change / count as f64; count];
         segments.extend_from_slice(top);
         return Some(segments);

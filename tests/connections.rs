@@ -285,10 +285,16 @@ fn the_nodes_below_a_connection_stay() {
     );
     // 27 m off: on the node at 27 m; the top segment is the next one, 9 m.
     assert_eq!(top_segments_after(&top, 27.0, 9.0).unwrap(), [9.0; 7]);
-    // 28 m on: four segments of 7 m above.
+    // 28 m on: three segments of 9.33 m above, none shorter than the 9 m below; 27 m on:
+    // three of 9 m; 5 m on: one of 5 m.
     let added = top_segments_after(&top, -28.0, 9.0).unwrap();
-    assert_eq!(added[..4], [7.0; 4]);
-    assert_eq!(added[4..], top);
+    assert_eq!(added[..3], [28.0 / 3.0; 3]);
+    assert_eq!(added[3..], top);
+    assert_eq!(top_segments_after(&top, -27.0, 9.0).unwrap()[..4], [9.0; 4]);
+    assert_eq!(
+        top_segments_after(&top, -5.0, 9.0).unwrap()[..2],
+        [5.0, 9.0]
+    );
     assert!(top_segments_after(&top, 90.0, 9.0).is_none());
 }
 
