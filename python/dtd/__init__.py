@@ -1,6 +1,6 @@
 """The Python side of DynamicTorqueDrag: one fmpy driver of the built FMUs (`dtd.fmu`), the
 scripts that regenerate docs/ (`python -m dtd.paper`, `dtd.pumps`, `dtd.rotation`,
-`dtd.rig_masters`, `dtd.vibrating_wob`, `dtd.run_default`, `dtd.field`, `dtd.fmi3_profile`) and the studies on Dask
+`dtd.rig_masters`, `dtd.trip_master`, `dtd.vibrating_wob`, `dtd.run_default`, `dtd.field`, `dtd.fmi3_profile`) and the studies on Dask
 (`dtd.studies`, the `dtd-studies` command). This module owns where the checkout's files are."""
 
 import os
