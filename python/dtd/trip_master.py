@@ -7,15 +7,17 @@ the FMUs show: per stand out of the hole latch, pick up at creep speed until the
 (lift-off: the string's `in_slips` and the drawworks' `string_in_slips` false), pull the
 stand to its mark, stop, set the slips and slack off, unlatch, break out (`stands_removed`
 + 1, the string in the slips since an earlier point), lower the empty block to the string's
-new `top_displacement` and latch; into the hole the same backwards. `run_libcosim` steps
-Rig.ssp with it and returns the trip sheet (peak and mean hook load of each pull, bit depth
+new `top_displacement` (back at creep speed if it ran more than 1 cm past) and latch;
+into the hole the same backwards. The pull stops when `top_displacement` is a stand above
+the table: `dtd rig` stops on the joint a stand below the top, which the FMU does not show
+(docs/rig.md §11). `run_libcosim` steps Rig.ssp with it and returns the trip sheet (peak and mean hook load of each pull, bit depth
 after each connection) beside the time series; `run_native` runs `dtd rig` and reads its
 `trip_sheet.csv`.
 
-    .venv/bin/python -m dtd.trip_master [--in] [--stands N] [--step-ms 5] [--out DIR]
+    .venv/bin/python -m dtd.trip_master [--in] [--stands N] [--step-ms 2] [--out DIR]
 
-prints the per-stand table of docs/rig.md §11 and writes `trip_sheet_libcosim.csv`,
-`trip_sheet_native.csv` and `hook_load.png` (both runs' hook load) into DIR (default
+prints the per-stand table of docs/rig.md §11 and writes `libcosim_vs_native.csv` (per
+stand) and `hook_load.png` (both runs' hook load and bit depth) into DIR (default
 docs/figures/rig_trip/<out|in>).
 """
 
@@ -46,6 +48,9 @@ MODEL_TABLES = ["friction", "fluid", "numerics", "string"]
 COMPARED = ["peak_hook_load", "mean_hook_load", "bit_depth"]
 #: The driller's phases (rig/src/trip.rs `Phase`); the brake is released in these.
 BRAKE_RELEASED = {"pick_up", "travel", "set_slips", "move_block"}
+#: How far the empty block may stop from its mark before it is moved back [m]
+#: (rig/src/trip.rs `SPOT_TOLERANCE_M`).
+SPOT_TOLERANCE = 0.01
 #: What the master reads after every step: (component, variable).
 OBSERVED = [
     ("string", "hook_load"),
@@ -153,6 +158,9 @@ class TripDriller:
     def enter(self, phase, t, view):
         self.phase, self.since = phase, t
         if phase == "travel":
+            # dtd rig: out, the next tool joint (a stand below the top as it hangs) to the
+            # table; the FMU shows the top only, so here the top a stand above the table
+            # (the stand's stretch, 2-3 cm, short: docs/rig.md §11).
             self.mark = self.table - self.stand_length if self.out else self.table
         elif phase == "move_block":
             self.mark = view.top_displacement if self.out else view.top_displacement - self.stand_length
@@ -236,13 +244,20 @@ class TripDriller:
         elif self.phase == "move_block":
             remaining = (self.mark - view.hook_displacement) * self.way
             if remaining <= 0.0:
-                if self.out:
+                self.enter("spot", t, view)
+            else:
+                speed = self.way * self.travel_speed(p.block_speed, elapsed, remaining)
+        elif self.phase == "spot":
+            # Brake set where the block stopped; run past its mark by more than
+            # SPOT_TOLERANCE, it goes back at creep speed before the elevator latches.
+            if elapsed >= p.settle_time:
+                if abs(view.hook_displacement - self.mark) > SPOT_TOLERANCE:
+                    self.enter("move_block", t, view)
+                elif self.out:
                     i.string_in_slips = True
                     self.enter("latch", t, view)
                 else:
                     self.enter("connection", t, view)
-            else:
-                speed = self.way * self.travel_speed(p.block_speed, elapsed, remaining)
         if self.phase == "travel" or (self.phase == "pick_up" and self.lifted not in (None, t)):
             # The loads at `t` (those of the step that ended here): from the point after
             # lift-off on, the first the string is on the hook (dtd rig also samples the
@@ -404,7 +419,7 @@ def run_libcosim(scenario_path, h=0.005, ssp=SSP, stands=None, parameters=None):
 
 
 def short_scenario(path, stands, folder):
-    """The scenario at `path` with `stands` stands and a duration that holds them (100 s a
+    """The scenario at `path` with `stands` stands and a duration that holds them (110 s a
     stand), written into `folder`; returns its path."""
     text = Path(path).read_text()
     lines = []
@@ -412,7 +427,7 @@ def short_scenario(path, stands, folder):
         if line.startswith("stands = "):
             line = f"stands = {stands}"
         elif line.startswith("duration = "):
-            line = f"duration = {100.0 * stands!r}"
+            line = f"duration = {110.0 * stands!r}"
         lines.append(line)
     out = Path(folder) / Path(path).name
     out.write_text("\n".join(lines))
@@ -451,7 +466,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--in", dest="direction", action="store_const", const="in", default="out", help="trip_in_stands.toml")
     parser.add_argument("--stands", type=int, help="fewer stands than the scenario's 10")
-    parser.add_argument("--step-ms", type=float, default=5.0, help="libcosim's communication step [ms]")
+    parser.add_argument("--step-ms", type=float, default=2.0, help="libcosim's communication step [ms]")
     parser.add_argument("--out", type=Path)
     args = parser.parse_args()
     out = args.out or ROOT / "docs" / "figures" / "rig_trip" / args.direction

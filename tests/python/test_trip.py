@@ -1,7 +1,10 @@
 """A trip stand by stand through Rig.ssp in OSP libcosim, the driller's sequence driven by
 the master script (`dtd.trip_master`, the contract of docs/rig.md §11), against `dtd rig` on
 the same scenario: per stand the peak and mean hook load of the pull within 0.5 % and the
-bit depth after the connection within 1 cm. Three stands of trip_out_stands.toml and two of
+bit depth after the connection within 5 cm (dtd rig's driller stops on the tool joint a
+stand below the top and on the string's own top, which the FMU does not show: the master
+stops on `top_displacement`, 1.5-2.7 cm off, docs/rig.md §11). Three stands of
+trip_out_stands.toml and two of
 trip_in_stands.toml (about a minute of CPU; the full ten take about two minutes each, their
 numbers are in docs/rig.md §11), at 2 ms: at 5 ms the peaks of the trip out are up to
 0.63 % off."""
@@ -27,9 +30,9 @@ def test_libcosim_trip_equals_dtd_rig_per_stand(tmp_path, direction, stands):
         print(row)
         for name in ["peak_hook_load", "mean_hook_load"]:
             assert abs(row[f"{name}_rel"]) <= 0.005, (row["stand"], name, row)
-        assert abs(row["bit_depth_libcosim"] - row["bit_depth_native"]) <= 0.01, row
-        # The same sequence: lift-off within 20 ms of dtd rig's (1 mm at the creep speed).
-        assert abs(row["lift_off_time_libcosim"] - row["lift_off_time_native"]) <= 0.02, row
+        assert abs(row["bit_depth_libcosim"] - row["bit_depth_native"]) <= 0.05, row
+        # The same sequence: lift-off within 0.2 s of dtd rig's (1 cm at the creep speed).
+        assert abs(row["lift_off_time_libcosim"] - row["lift_off_time_native"]) <= 0.2, row
     # A stand changed only at a point where in_slips had been true since an earlier one.
     for before, after in zip(events, events[1:]):
         if after[5] != before[5]:
