@@ -71,10 +71,9 @@ fn connections(ssd: &str) -> Vec<Link> {
         .collect()
 }
 
-/// A cycle of the initialization graph of `system` (component -> structure), as the
-/// variables along it, or `None`.
-fn initialization_loop(system: &HashMap<&str, Structure>, links: &[Link]) -> Option<Vec<String>> {
-    // Edges: known -> unknown within an FMU, output -> input along a connection.
+/// The initialization graph of `system` (component -> structure) with its `links`: known ->
+/// unknown within an FMU, output -> input along a connection.
+fn graph(system: &HashMap<&str, Structure>, links: &[Link]) -> HashMap<String, Vec<String>> {
     let mut edges: HashMap<String, Vec<String>> = HashMap::new();
     for (component, s) in system {
         for (output, knowns) in &s.initial {
@@ -92,6 +91,30 @@ fn initialization_loop(system: &HashMap<&str, Structure>, links: &[Link]) -> Opt
             .or_default()
             .push(format!("{b}.{input}"));
     }
+    edges
+}
+
+/// Whether `to` can be reached from `from` along the `edges`.
+fn reaches(edges: &HashMap<String, Vec<String>>, from: &str, to: &str) -> bool {
+    let (mut seen, mut next) = (vec![from.to_string()], vec![from.to_string()]);
+    while let Some(node) = next.pop() {
+        for n in edges.get(&node).into_iter().flatten() {
+            if n == to {
+                return true;
+            }
+            if !seen.contains(n) {
+                seen.push(n.clone());
+                next.push(n.clone());
+            }
+        }
+    }
+    false
+}
+
+/// A cycle of the initialization graph of `system` (component -> structure), as the
+/// variables along it, or `None`.
+fn initialization_loop(system: &HashMap<&str, Structure>, links: &[Link]) -> Option<Vec<String>> {
+    let edges = graph(system, links);
     // Depth-first search for a back edge.
     fn visit(
         node: &str,
@@ -171,9 +194,13 @@ fn undeclared_drawworks_dependencies_would_close_the_reported_loop() {
         for knowns in drawworks.initial.values_mut() {
             *knowns = None;
         }
-        let cycle = initialization_loop(&system, &links).expect("the reported loop");
-        for through in ["string.hook_load", "drawworks.hook_load"] {
-            assert!(cycle.contains(&through.to_string()), "{folder}: {cycle:?}");
-        }
+        assert!(initialization_loop(&system, &links).is_some(), "{folder}");
+        // The reported loop runs through the hook load (Rig.ssp has a second one through
+        // the slips' load, which the depth-first search may find first).
+        let edges = graph(&system, &links);
+        assert!(
+            reaches(&edges, "drawworks.hook_load", "string.hook_load"),
+            "{folder}: no loop through the hook load"
+        );
     }
 }
