@@ -200,8 +200,10 @@ pub struct StandRecord {
     /// Mud the stand displaces with its end open: its steel, linear mass over steel
     /// density × length (SPEC §9) [m³].
     pub open_end_displacement: f64,
-    /// Mud the trip tank has given the hole since the start to keep it full, open-ended
-    /// (dry) pipe [m³; negative: the hole returned it, tripping in].
+    /// Mud the trip tank has given the hole since the start to keep it full: each stand's
+    /// closed-end displacement with a float valve (the pipe pulled wet, run in empty), its
+    /// open-end one without (pulled dry, filling as it goes in) [m³; negative: the hole
+    /// returned it, tripping in].
     pub trip_tank_fill: f64,
     /// Largest hook load of the string while the stand travelled [N].
     pub peak_hook_load: f64,
@@ -498,7 +500,12 @@ impl TripDriller {
         } else {
             -1.0
         };
-        r.trip_tank_fill = way * open * f64::from(self.stand);
+        let per_stand = if rig.string.mesh().fluid().float_valve {
+            closed
+        } else {
+            open
+        };
+        r.trip_tank_fill = way * per_stand * f64::from(self.stand);
         self.sheet.push(*r);
         self.stand += 1;
     }

@@ -231,15 +231,21 @@ fn check_stands(run: &Run, file: &RigFile, hand: &Hand, length: impl Fn(u32) -> 
 
     // Trip sheet: a stand's displacement is its outer cylinder closed-ended, its steel
     // (mass over steel density, SPEC §9) open-ended; the trip tank fills the hole with the
-    // steel taken out (dry pipe), or takes back the steel run in.
+    // steel taken out (dry pipe), or takes back the steel run in; with a float valve the
+    // whole cylinder (pulled wet, run in empty).
     let closed = std::f64::consts::FRAC_PI_4 * hand.od * hand.od * hand.stand;
     let open = hand.q / hand.steel * hand.stand;
+    let tank = if file.scenario.model.fluid.float_valve {
+        closed
+    } else {
+        open
+    };
     for r in sheet {
         let k = f64::from(r.stand);
         for (name, ours, theirs) in [
             ("closed-end displacement", r.closed_end_displacement, closed),
             ("open-end displacement", r.open_end_displacement, open),
-            ("trip tank", r.trip_tank_fill, way * k * open),
+            ("trip tank", r.trip_tank_fill, way * k * tank),
         ] {
             assert!(
                 (ours - theirs).abs() < 1e-9,
@@ -346,7 +352,10 @@ fn ten_stands_out_of_a_vertical_hole_by_hand() {
 // Poisson shortening of the string below it, which went a stand deeper.
 #[test]
 fn ten_stands_into_a_vertical_hole_by_hand() {
-    let file = vertical_trip("trip_in_stands.toml");
+    // Run in with a float valve: the hole gives back each stand's closed-end cylinder (the
+    // valve changes only the surge, an output, so the loads and depths read as open-ended).
+    let mut file = vertical_trip("trip_in_stands.toml");
+    file.scenario.model.fluid.float_valve = true;
     let hand = Hand::of(&file);
     let start = file.scenario.model.string.bit_depth;
     let run = run(&file);
