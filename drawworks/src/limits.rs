@@ -4,12 +4,16 @@
 
 use model_kit::Range;
 
-/// A hook load this far below zero [N] is taken as a master's rounding of 0; below it, it
-/// is refused (the string cannot push the hook up through the elevator).
+/// A load this far below zero [N] is taken as a master's rounding of 0 where only a pull
+/// is possible (the slips load; the hook load at initialization, the string hanging).
 pub const HOOK_LOAD_ROUNDING_N: f64 = 1.0;
-/// Valid hook loads [N]: from the rounding of 0 to 2000 t, beyond the largest hook ratings
-/// (1250 t).
-pub const HOOK_LOAD_RANGE_N: Range<f64> = Range::new(-HOOK_LOAD_ROUNDING_N, 2e7);
+/// Valid hook loads [N]: 2000 t either way, beyond the largest hook ratings (1250 t).
+/// Negative, the string's top in compression pushes the hook up (a top drive made up on
+/// the string): the travelling equipment rests on the string, the lines going slack once
+/// the push exceeds its weight.
+pub const HOOK_LOAD_RANGE_N: Range<f64> = Range::new(-2e7, 2e7);
+/// Valid slips loads [N]: from the rounding of 0 to 2000 t (the slips only carry).
+pub const SLIPS_LOAD_RANGE_N: Range<f64> = Range::new(-HOOK_LOAD_ROUNDING_N, 2e7);
 /// Valid hook speed commands [m/s, + down]: beyond the fastest blocks (about 2 m/s).
 pub const HOOK_SPEED_COMMAND_RANGE_M_S: Range<f64> = Range::new(-10.0, 10.0);
 /// Valid WOB set points [N]: the string scenarios' WOB range.

@@ -14,7 +14,11 @@
 //!   `F = k e + c ė` with `ė = v + r ω/n` (zero when the line is slack).
 //! - Block and tackle ([`crate::tackle`]): `F_fast`, `T_dead` from `F` and the sheave
 //!   friction state σ, which turns over with the fast-line travel `r ω dt`.
-//! - Travelling block: `m dv/dt = m g + W − F` (W the hook load of the string, down).
+//! - Travelling block: `m dv/dt = m g + W − F` (W the hook load of the string, down;
+//!   negative, the string's top in compression pushes the block up, as a top drive made
+//!   up on the string: the lines only pull, `F ≥ 0`, so once the push exceeds the
+//!   travelling weight the lines go slack and the block rests on the string, the drum
+//!   paying out slack line until the block pulls it taut again).
 //! - Drum: `J dω/dt = G τ_m − r F_fast + τ_b`, the brake torque `τ_b` Coulomb-like with
 //!   sticking: it takes whatever value up to `brake_holding_torque` stops the drum.
 //! - Motor: PI loop on the drum speed set by the driller's hook speed command,
@@ -59,7 +63,7 @@ use crate::tackle::{Tensions, friction_after_travel, tensions};
 
 pub use crate::limits::{
     HOOK_LOAD_RANGE_N, HOOK_LOAD_ROUNDING_N, HOOK_SPEED_COMMAND_RANGE_M_S, MIN_SUBSTEP_S,
-    RIG_HEAVE_RANGE_M, RIG_HEAVE_VELOCITY_RANGE_M_S, WOB_SETPOINT_RANGE_N,
+    RIG_HEAVE_RANGE_M, RIG_HEAVE_VELOCITY_RANGE_M_S, SLIPS_LOAD_RANGE_N, WOB_SETPOINT_RANGE_N,
 };
 pub use crate::outputs::Outputs;
 
@@ -75,7 +79,8 @@ const RATE_SAFETY: f64 = 0.1;
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct StepInputs {
     /// Hook load of the string at the step start: force of the string alone on the hook,
-    /// down [N, >= 0].
+    /// down [N]; negative, the string's top pushes the hook up (the travelling equipment
+    /// rests on it, the lines slack once the push exceeds its weight).
     pub hook_load: f64,
     /// Rate of the hook load over the step, where the master knows it [N/s]; 0 holds it.
     pub hook_load_rate: f64,
@@ -310,6 +315,14 @@ impl Drawworks {
     /// knows no string yet).
     fn start(&mut self, inputs: &StepInputs, checked: bool) -> Result<()> {
         let hook_load = check_hook_load(inputs.hook_load)?;
+        if hook_load < -HOOK_LOAD_ROUNDING_N {
+            return Err(Error::InvalidInput {
+                name: "hook_load",
+                value: hook_load,
+                allowed: "must be >= -1 N at initialization: the drawworks starts holding the string at rest on its brake (a string pushing the hook up can only come later)",
+            });
+        }
+        let hook_load = hook_load.max(0.0);
         within("rig_heave", inputs.rig_heave, RIG_HEAVE_RANGE_M, "m")?;
         within(
             "wob_setpoint",
@@ -387,7 +400,7 @@ impl Drawworks {
             });
         }
         let hook_load = check_hook_load(inputs.hook_load)?;
-        within("slips_load", inputs.slips_load, HOOK_LOAD_RANGE_N, "N")?;
+        within("slips_load", inputs.slips_load, SLIPS_LOAD_RANGE_N, "N")?;
         finite("hook_load_rate", inputs.hook_load_rate)?;
         within(
             "hook_speed_command",
@@ -426,8 +439,8 @@ impl Drawworks {
         }
         let mut saturated = None;
         for j in 0..steps as usize {
-            // Hook load at the middle of the sub-step, never below zero.
-            let load = (hook_load + inputs.hook_load_rate * (j as f64 + 0.5) * dt).max(0.0);
+            // Hook load at the middle of the sub-step.
+            let load = hook_load + inputs.hook_load_rate * (j as f64 + 0.5) * dt;
             let t = before.time + j as f64 * dt;
             if let Some(limit) = self.substep(dt, t, load, inputs) {
                 saturated.get_or_insert((t, limit));
@@ -575,9 +588,9 @@ impl Drawworks {
     /// held the drum if the active compensation wanted more.
     fn substep(&mut self, dt: f64, t: f64, load: f64, inputs: &StepInputs) -> Option<&'static str> {
         // Latched on a string in the slips, the string holds the hook down with what the
-        // slips carry too.
+        // slips carry too (and never pushes it: the slips hold its top).
         let load = if inputs.string_in_slips {
-            load + inputs.slips_load.max(0.0)
+            load.max(0.0) + inputs.slips_load.max(0.0)
         } else {
             load
         };
@@ -825,10 +838,10 @@ fn autodriller(c: &DrawworksConfig, s: &mut State, dt: f64, inputs: &StepInputs)
     command
 }
 
-/// `hook_load` within [`HOOK_LOAD_RANGE_N`], a master's rounding below 0 read as 0.
+/// `hook_load` within [`HOOK_LOAD_RANGE_N`].
 fn check_hook_load(value: f64) -> Result<f64> {
     within("hook_load", value, HOOK_LOAD_RANGE_N, "N")?;
-    Ok(value.max(0.0))
+    Ok(value)
 }
 
 /// `value` of input `name` within `range`, refused in the FMU's words.

@@ -10,7 +10,7 @@ use crate::config::{ControlMode, DrawworksConfig, HeaveCompensation};
 use crate::error::Error;
 use crate::limits::{
     HOOK_LOAD_RANGE_N, HOOK_SPEED_COMMAND_RANGE_M_S, MIN_SUBSTEP_S, RIG_HEAVE_RANGE_M,
-    RIG_HEAVE_VELOCITY_RANGE_M_S, WOB_SETPOINT_RANGE_N,
+    RIG_HEAVE_VELOCITY_RANGE_M_S, SLIPS_LOAD_RANGE_N, WOB_SETPOINT_RANGE_N,
 };
 use crate::outputs::Outputs;
 use model_kit::Details;
@@ -105,7 +105,7 @@ pub static REALS: &[Variable<f64>] = &[
         "hook_load",
         1,
         "N",
-        "Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); down to -1 N is a master's rounding of 0, read as 0 (the string cannot push the hook up); over a step it follows its derivative where the master sets one, else it is extrapolated from the last two values; at most 2e7 N (2000 t), beyond the largest hook ratings (1250 t)",
+        "Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); negative, the string's top in compression pushes the hook up (a top drive made up on the string: the travelling equipment rests on it, the lines go slack once the push exceeds its weight); at initialization at least -1 N (a master's rounding of 0, read as 0: the drawworks starts holding the string); over a step it follows its derivative where the master sets one, else it is extrapolated from the last two values; at most 2e7 N (2000 t) either way, beyond the largest hook ratings (1250 t)",
         HOOK_LOAD_RANGE_N,
         hook_load
     ),
@@ -113,8 +113,8 @@ pub static REALS: &[Variable<f64>] = &[
         "slips_load",
         1100,
         "N",
-        "Load of the string on the slips (the string model's slips_load): with string_in_slips the elevator is latched on the string in the slips, which holds the hook down with hook_load + slips_load; otherwise not used (the block carries only itself while the string is in the slips); the range of hook_load",
-        HOOK_LOAD_RANGE_N,
+        "Load of the string on the slips (the string model's slips_load): with string_in_slips the elevator is latched on the string in the slips, which holds the hook down with hook_load + slips_load; otherwise not used (the block carries only itself while the string is in the slips); down to -1 N is a master's rounding of 0, at most 2e7 N",
+        SLIPS_LOAD_RANGE_N,
         slips_load
     ),
     real_input!(

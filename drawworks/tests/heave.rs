@@ -400,3 +400,155 @@ fn impossible_compensators_are_refused_naming_the_field() {
         .unwrap_err();
     assert!(e.to_string().contains("rig_heave"), "{e}");
 }
+
+/// The string a spring `k_s` to the ground below the hook (hook load `W0 − k_s x`, brake
+/// set, no compensation, held over each one-sub-step step: the block and the spring then
+/// form one symplectic Euler scheme), the floor moved by `floor(t)` → (heave, velocity)
+/// for `seconds`: the samples (time, hook displacement, hook load, line force, weight-indicator reading).
+fn spring_string(k_s: f64, seconds: f64, floor: impl Fn(f64) -> (f64, f64)) -> Vec<[f64; 5]> {
+    let mut dw = Drawworks::new(DrawworksConfig::default()).unwrap();
+    dw.initialize(STRING_LOAD_N).unwrap();
+    let mut samples = Vec::new();
+    for k in 0..(seconds / STEP_S).round() as usize {
+        let (h, v) = floor(k as f64 * STEP_S);
+        let o = *dw.outputs();
+        let inputs = StepInputs {
+            hook_load: STRING_LOAD_N - k_s * o.hook_displacement,
+            brake_engaged: true,
+            rig_heave: h,
+            rig_heave_velocity: v,
+            ..StepInputs::default()
+        };
+        dw.step(STEP_S, &inputs).unwrap();
+        let o = dw.outputs();
+        samples.push([
+            (k + 1) as f64 * STEP_S,
+            o.hook_displacement,
+            STRING_LOAD_N - k_s * o.hook_displacement,
+            o.line_force,
+            o.measured_hook_load,
+        ]);
+    }
+    samples
+}
+
+#[test]
+fn a_floor_going_down_onto_a_string_on_bottom_slackens_the_line_and_the_block_rests_on_it() {
+    // Quasi-static: the floor goes down 5 m and back over 2000 s (cosine). The block hangs
+    // on its line (k) from the crown and on the string (k_s): x = −k y/(k + k_s), the line
+    // pulling F = m g + W0 − k_s x, until F reaches 0 at x_s = (W0 + m g)/k_s, the floor at
+    // y_s = −x_s (k + k_s)/k. Lower still, the lines are slack (they cannot push) and the
+    // block rests on the string at x_s: the string's top carries the block's weight, hook
+    // load −m g, the weight indicator reads 0 (the block, meeting the slack at 7 mm/s,
+    // swings by its v/ω = 3 mm about x_s: 1.6e-3 of the weight). Back up, the line takes
+    // the block again at y_s (with a snatch of a few kN, the swing's speed on the line's
+    // √(k m), ringing out at 2 % damping) and the hook follows the taut path again, checked
+    // from 0.5 m above y_s on.
+    let c = DrawworksConfig::default();
+    let (k, k_s, m) = (c.line_stiffness, 2e5, c.travelling_mass);
+    let weight = m * GRAVITY_M_S2;
+    let x_s = (STRING_LOAD_N + weight) / k_s;
+    let y_s = -x_s * (k + k_s) / k;
+    let (depth, period) = (5.0, 2000.0);
+    let w = TAU / period;
+    let floor = |t: f64| {
+        (
+            -depth * (1.0 - (w * t).cos()) / 2.0,
+            -depth * w * (w * t).sin() / 2.0,
+        )
+    };
+    let samples = spring_string(k_s, period, floor);
+    let (mut slack, mut taut) = (0, 0);
+    for s in &samples {
+        let (y, _) = floor(s[0]);
+        if y < y_s - 0.05 {
+            slack += 1;
+            assert!(
+                s[3] == 0.0 && s[4] == 0.0,
+                "t = {}: line force {} N, reading {} N",
+                s[0],
+                s[3],
+                s[4]
+            );
+            assert!(
+                (s[1] - x_s).abs() < 1e-3 * x_s,
+                "t = {}: x = {} against {x_s}",
+                s[0],
+                s[1]
+            );
+            assert!(
+                (s[2] + weight).abs() < 2e-3 * weight,
+                "t = {}: hook load {} against {}",
+                s[0],
+                s[2],
+                -weight
+            );
+        } else if y > y_s + 0.5 {
+            taut += 1;
+            let x = -k * y / (k + k_s);
+            assert!(
+                (s[1] - x).abs() < 2e-3 * x_s,
+                "t = {}: x = {} against {x}",
+                s[0],
+                s[1]
+            );
+            assert!(
+                (s[3] - (weight + STRING_LOAD_N - k_s * x)).abs() < 2e-3 * (STRING_LOAD_N + weight),
+                "t = {}: F = {}",
+                s[0],
+                s[3]
+            );
+        }
+    }
+    assert!(
+        slack > 10_000 && taut > 100_000,
+        "{slack} slack, {taut} taut samples"
+    );
+}
+
+#[test]
+fn a_block_the_floor_drops_away_from_falls_freely_onto_the_string() {
+    // The floor drops 10 m in 1 s, faster than the block can fall: from rest at x = 0 the
+    // block is a free mass on the string, m ẍ = m g + W0 − k_s x, so it swings about
+    // x_s = (W0 + m g)/k_s with amplitude x_s at ω = √(k_s/m): down to 2 x_s, back to 0 at
+    // 2π/ω, its energy ½ m v² + ½ k_s (x − x_s)² kept (the lines slack once the crown has
+    // dropped their 7 cm of stretch, in 7 ms; symplectic Euler at the 1 ms sub-step keeps
+    // the energy within about ω dt / 2 = 1.2e-3 of it).
+    let c = DrawworksConfig::default();
+    let (k_s, m) = (2e5, c.travelling_mass);
+    let x_s = (STRING_LOAD_N + m * GRAVITY_M_S2) / k_s;
+    let w = (k_s / m).sqrt();
+    let period = TAU / w;
+    let floor = |t: f64| {
+        if t < 1.0 {
+            (-10.0 * t, -10.0)
+        } else {
+            (-10.0, 0.0)
+        }
+    };
+    let samples = spring_string(k_s, period, floor);
+    let deepest = samples.iter().map(|s| s[1]).fold(f64::MIN, f64::max);
+    assert!(
+        (deepest - 2.0 * x_s).abs() < 2e-3 * x_s,
+        "deepest {deepest} against {}",
+        2.0 * x_s
+    );
+    let last = samples.last().unwrap();
+    assert!(
+        last[1].abs() < 1e-2 * x_s,
+        "after one period x = {} against 0",
+        last[1]
+    );
+    let energy = 0.5 * k_s * x_s * x_s;
+    for pair in samples.windows(2).skip(10) {
+        let v = (pair[1][1] - pair[0][1]) / STEP_S;
+        let x = 0.5 * (pair[1][1] + pair[0][1]);
+        let e = 0.5 * m * v * v + 0.5 * k_s * (x - x_s).powi(2);
+        assert!(
+            (e - energy).abs() < 3e-3 * energy,
+            "t = {}: energy {e} against {energy}",
+            pair[1][0]
+        );
+        assert_eq!(pair[1][3], 0.0);
+    }
+}

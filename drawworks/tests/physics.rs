@@ -432,7 +432,7 @@ fn bad_inputs_are_refused_and_change_nothing() {
         ),
         (
             StepInputs {
-                hook_load: -10.0,
+                hook_load: -3e7,
                 ..moving(0.0)
             },
             0.01,
@@ -490,7 +490,7 @@ fn bad_inputs_are_refused_and_change_nothing() {
         .unwrap_err();
     assert_eq!(
         e.to_string(),
-        "hook_load = -1e300 N: outside the valid range [-1, 2e7] N"
+        "hook_load = -1e300 N: outside the valid range [-2e7, 2e7] N"
     );
     // A master's rounding of zero is not an error.
     dw.step(
@@ -501,6 +501,8 @@ fn bad_inputs_are_refused_and_change_nothing() {
         },
     )
     .unwrap();
+    // The drawworks starts holding the string: a string pushing the hook up is refused at
+    // initialization, not in a step.
     assert!(dw.initialize(-5.0).is_err());
 }
 

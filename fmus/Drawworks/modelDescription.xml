@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Drawworks" guid="{af18ef81-9876-8fb4-b298-8aac63038ced}"
+<fmiModelDescription fmiVersion="2.0" modelName="Drawworks" guid="{15a88d05-b480-84e4-a8f3-96018e31659d}"
   description="Drawworks of a land rig: hook load and the driller's lever in, hook position and velocity out"
   generationTool="drawworks 0.1.0" version="0.1.0"
   variableNamingConvention="flat" numberOfEventIndicators="0">
@@ -40,10 +40,10 @@
   </TypeDefinitions>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <ScalarVariable name="hook_load" valueReference="1" causality="input" variability="continuous" description="Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); down to -1 N is a master's rounding of 0, read as 0 (the string cannot push the hook up); over a step it follows its derivative where the master sets one, else it is extrapolated from the last two values; at most 2e7 N (2000 t), beyond the largest hook ratings (1250 t)">
-      <Real declaredType="Force" unit="N" min="-1" max="2e7" start="0.0"/>
+    <ScalarVariable name="hook_load" valueReference="1" causality="input" variability="continuous" description="Hook load of the string: force of the string alone on the hook, down (the travelling equipment is the drawworks' own); negative, the string's top in compression pushes the hook up (a top drive made up on the string: the travelling equipment rests on it, the lines go slack once the push exceeds its weight); at initialization at least -1 N (a master's rounding of 0, read as 0: the drawworks starts holding the string); over a step it follows its derivative where the master sets one, else it is extrapolated from the last two values; at most 2e7 N (2000 t) either way, beyond the largest hook ratings (1250 t)">
+      <Real declaredType="Force" unit="N" min="-2e7" max="2e7" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="slips_load" valueReference="1100" causality="input" variability="continuous" description="Load of the string on the slips (the string model's slips_load): with string_in_slips the elevator is latched on the string in the slips, which holds the hook down with hook_load + slips_load; otherwise not used (the block carries only itself while the string is in the slips); the range of hook_load">
+    <ScalarVariable name="slips_load" valueReference="1100" causality="input" variability="continuous" description="Load of the string on the slips (the string model's slips_load): with string_in_slips the elevator is latched on the string in the slips, which holds the hook down with hook_load + slips_load; otherwise not used (the block carries only itself while the string is in the slips); down to -1 N is a master's rounding of 0, at most 2e7 N">
       <Real declaredType="Force" unit="N" min="-1" max="2e7" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="hook_speed_command" valueReference="2" causality="input" variability="continuous" description="The driller's lever: hook speed wanted, positive down (the speed loop turns it into drum speed); at most 10 m/s either way, beyond the fastest blocks (about 2 m/s; the motor power limit caps the speed anyway)">

@@ -276,10 +276,13 @@ def drawworks_failures(p, r):
     """What breaks the Drawworks bounds of an accepted case (module doc)."""
     failures = []
     n, k, m = int(p["lines"]), to_float(p["sheave_efficiency"]), to_float(p["travelling_mass"])
-    load = max(to_float(p["hook_load"]), 0.0)  # down to -1 N is read as 0
+    load = max(to_float(p["hook_load"]), 0.0)  # at initialization down to -1 N is read as 0
     per_line = (load + m * GRAVITY) / n
-    # A heaving floor moves the crown (docs/rig.md, offshore): then nothing is at rest.
+    # A heaving floor moves the crown (docs/rig.md, offshore), and a negative hook load (a
+    # string pushing the hook up, taken as such once running) differs from the 0 the
+    # drawworks started in equilibrium with: then nothing is at rest.
     heaving = any(to_float(p[name]) != 0.0 for name in ("rig_heave", "rig_heave_velocity"))
+    heaving = heaving or to_float(p["hook_load"]) < 0.0
     for when in ("initial",) if heaving else ("initial", "rest"):
         o = r[when]
         for name, expected in (("fast_line_tension", per_line), ("dead_line_tension", per_line),

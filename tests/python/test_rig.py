@@ -292,11 +292,11 @@ def test_bad_hook_load_is_refused_through_the_logger_and_the_drawworks_goes_on(t
     fmu.exitInitializationMode()
     with pytest.raises(FMICallException):
         fmu.setReal([refs["hook_load"]], [float("nan")])
-    assert "hook_load = NaN N: outside the valid range [-1, 2e7] N" in messages.lines[-1]
-    for bad in (-50e3, -1e300, float("inf")):
+    assert "hook_load = NaN N: outside the valid range [-2e7, 2e7] N" in messages.lines[-1]
+    for bad in (-5e7, -1e300, float("inf")):
         with pytest.raises(FMICallException):
             fmu.setReal([refs["hook_load"]], [bad])
-        assert "hook_load = " in messages.lines[-1] and "outside the valid range [-1, 2e7] N" in messages.lines[-1]
+        assert "hook_load = " in messages.lines[-1] and "outside the valid range [-2e7, 2e7] N" in messages.lines[-1]
         assert len(messages.lines[-1]) < 120, "numbers shown readably (1e300, not 300 digits)"
     for name, bad in (("wob_setpoint", -1.0), ("hook_speed_command", 20.0), ("hook_speed_command", float("nan"))):
         with pytest.raises(FMICallException):

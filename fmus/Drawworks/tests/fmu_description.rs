@@ -127,11 +127,11 @@ fn every_parameter_round_trips_its_default_and_impossible_values_are_refused() {
         refusal,
         "sheave_efficiency = 1.05: outside the valid range [0.5, 1]"
     );
-    for bad in [f64::NAN, -1e300, 1e300, -2.0] {
+    for bad in [f64::NAN, -1e300, 1e300, -3e7] {
         let refusal = real("hook_load").write(&mut values, bad).unwrap_err();
         assert!(
             refusal.starts_with("hook_load = ")
-                && refusal.contains("outside the valid range [-1, 2e7] N"),
+                && refusal.contains("outside the valid range [-2e7, 2e7] N"),
             "{refusal}"
         );
         assert!(refusal.len() < 100, "{refusal}");
