@@ -12,11 +12,13 @@ prints the table of docs/rig.md.
 import argparse
 import csv
 import subprocess
+import tempfile
+import tomllib
 from pathlib import Path
 
 import numpy as np
 
-from . import DTD, FMU_DIR, ROOT
+from . import DRAWWORKS_FMU, DTD, FMU_DIR, ROOT
 from . import rig_masters
 
 MODES = ["none", "passive", "active"]
@@ -27,9 +29,10 @@ COLUMNS = [
     ("hook_load", "hook load of the string [kN]", 1e-3),
     ("hook_heave_residual", "hook heave residual [m]", 1.0),
 ]
-# The settled window [s]: the heave is in from 120 s (start 100 s, 20 s ramp); the
-# uncompensated run ends at 106.5 s (its scenario says why), its window is the heave's start.
-SETTLED = {"none": (100.0, 106.5), "passive": (140.0, 220.0), "active": (140.0, 220.0)}
+# The settled window [s]: the heave is in from 120 s (start 100 s, 20 s ramp).
+SETTLED = {m: (140.0, 220.0) for m in MODES}
+#: The wave period of the scenarios [s]: the window of `compare`'s means.
+WAVE_PERIOD = 10.0
 #: Where `dtd rig` writes each mode's results (as scripts/rig.sh).
 OUT = ROOT / "out" / "rig"
 
@@ -71,20 +74,40 @@ RECORDED = [
     ("drawworks", "hook_displacement"),
     ("heave", "rig_heave"),
 ]
-#: What each mode changes in Heave.ssp (passive) to be its scenario; the WOB set point's
-#: initial value is the one the passive compensator is pre-charged for.
-MODE_PARAMETERS = {
-    "none": {("drawworks", "heave_compensation_index"): 1},
-    "passive": {},
-    "active": {
-        ("drawworks", "heave_compensation_index"): 3,
-        ("drawworks", "wob_p_gain"): 2.5e-7,
-        ("drawworks", "wob_i_gain"): 2.5e-7 / 40.0,
-        ("drawworks", "rop_limit"): 60.0 / 3600.0,
-        ("drawworks", "motor_power_limit"): 6e6,
-        ("drawworks", "motor_torque_limit"): 4e4,
-    },
+#: The Integer twins (libcosim ignores FMI 2.0 Enumerations) of the scenarios' [drawworks]
+#: Enumerations: name -> (twin, {item: index}).
+ENUMERATION_TWINS = {
+    "control_mode": ("control_mode_index", {"speed_command": 1, "autodriller": 2}),
+    "heave_compensation": ("heave_compensation_index", {"none": 1, "passive": 2, "active": 3}),
 }
+
+
+def mode_parameters(mode):
+    """What Heave.ssp's drawworks must be set to ({(component, name): value}) to be the
+    mode's scenario: every parameter drawworks.ssv sets goes back to the FMU's default
+    unless the scenario's [drawworks] sets it, and the scenario's [drawworks] is set whole
+    (Enumerations through their Integer twins), so the two cannot drift apart. The
+    string's bottom offset is checked against the scenario's (the rest of string.ssv is
+    the scenarios' shared string)."""
+    import fmpy
+
+    with open(SCENARIOS[mode], "rb") as f:
+        scenario = tomllib.load(f)
+    bottom = scenario["model"]["bit"]["bottom_offset"]
+    with tempfile.TemporaryDirectory() as folder:
+        components, _ = rig_masters.read_ssp(HEAVE_SSP, folder)
+    assert float(components["string"].parameters["bottom_offset"][1]) == bottom, (SCENARIOS[mode], bottom)
+    described = {v.name: v for v in fmpy.read_model_description(str(DRAWWORKS_FMU)).modelVariables}
+    cast = {"Real": float, "Integer": int, "Boolean": lambda v: v in (True, "true", "1")}
+    out = {}
+    for name in components["drawworks"].parameters:
+        v = described[name]
+        out[("drawworks", name)] = cast[v.type](v.start)
+    for name, value in scenario.get("drawworks", {}).items():
+        if name in ENUMERATION_TWINS:
+            name, value = ENUMERATION_TWINS[name][0], ENUMERATION_TWINS[name][1][value]
+        out[("drawworks", name)] = cast[described[name].type](value)
+    return out
 
 
 def run_libcosim(mode, h=0.005):
@@ -92,7 +115,7 @@ def run_libcosim(mode, h=0.005):
     `RECORDED` quantities after every step."""
     driller = rig_masters.Driller.from_scenario(SCENARIOS[mode])
     duration = rig_masters.scenario_duration(SCENARIOS[mode])
-    parameters = {("drawworks", "wob_setpoint"): points_at_start(driller), **MODE_PARAMETERS[mode]}
+    parameters = {("drawworks", "wob_setpoint"): points_at_start(driller), **mode_parameters(mode)}
     return rig_masters.run_libcosim(h, driller, duration, HEAVE_SSP, RECORDED, parameters)
 
 
@@ -101,15 +124,29 @@ def points_at_start(driller):
 
 
 def compare(run, native):
-    """Largest difference of each recorded quantity between libcosim and `dtd rig` at the
-    native output times, relative to the native quantity's largest magnitude (the residual
-    and the stroke: to the 2 m heave amplitude)."""
+    """Difference of each recorded quantity between a run (libcosim's rows, or another
+    `dtd rig` run as a dict) and `dtd rig` at the native output times, relative to the
+    native quantity's largest magnitude (the residual and the stroke: to the 2 m heave
+    amplitude): `name` the largest at any sample, `name@period` the largest difference of
+    the means over each wave period (the samples of (0, 10], (10, 20], ... s), `name@swing`
+    that of their standard deviations about those means. The string's friction makes
+    single samples sensitive (docs/rig.md §10: a native run with the bottom 1 nm deeper
+    differs as much), the means over a wave period are not."""
     table = np.column_stack([native["time"]] + [native[v] for _, v in RECORDED])
+    if isinstance(run, dict):
+        run = np.column_stack([run["time"]] + [run[v] for _, v in RECORDED])
     i, j = rig_masters.common_samples(run, table)
+    t = table[i, 0]
+    windows = np.floor((t - 1e-6) / WAVE_PERIOD)  # (0, 10], (10, 20], ... s (times drift by 1e-8)
     out = {}
     for c, (_, name) in enumerate(RECORDED, start=1):
         scale = 2.0 if name in ("hook_heave_residual", "compensator_stroke", "hook_displacement", "rig_heave") else np.max(np.abs(table[i, c]))
-        out[name] = float(np.max(np.abs(run[j, c] - table[i, c])) / scale)
+        diff = run[j, c] - table[i, c]
+        out[name] = float(np.max(np.abs(diff)) / scale)
+        periods = [windows == w for w in np.unique(windows)]
+        out[f"{name}@period"] = float(max(abs(diff[p].mean()) for p in periods) / scale)
+        swings = [abs(run[j, c][p].std() - table[i, c][p].std()) for p in periods]
+        out[f"{name}@swing"] = float(max(swings) / scale)
     out["samples"] = len(i)
     return out
 
@@ -135,9 +172,6 @@ def figure(runs, out):
     axes[-1].set_xlabel("time [s]")
     for ax in axes:
         ax.axvspan(*SETTLED["passive"], color="0.93", zorder=-1)
-    end = runs["none"]["time"][-1]
-    axes[1].annotate(f"none: the string's top goes into compression at {end + 0.2:.1f} s", (end, runs["none"]["wob_downhole"][-1] * 1e-3),
-                     xytext=(10, 10), textcoords="offset points", color=colours["none"])
     fig.tight_layout()
     out.mkdir(parents=True, exist_ok=True)
     fig.savefig(out / "heave_drilling.png", dpi=110)
@@ -166,7 +200,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "figures")
     parser.add_argument("--reuse", action="store_true", help="read the runs already in out/rig/")
-    parser.add_argument("--libcosim", action="store_true", help="also run Heave.ssp in OSP libcosim and compare")
+    parser.add_argument("--libcosim", action="store_true", help="also run Heave.ssp in OSP libcosim and compare (largest difference at a sample, and of the wave-period means)")
     args = parser.parse_args()
     runs = {m: run_native(m, args.reuse) for m in MODES}
     figure(runs, args.out)
@@ -176,7 +210,8 @@ def main():
         print("|---|" + "---|" * (len(RECORDED) + 1))
         for mode in MODES:
             error = compare(run_libcosim(mode), runs[mode])
-            print(f"| {mode} | " + " | ".join(f"{100 * error[n]:.3f} %" for _, n in RECORDED) + f" | {error['samples']} |")
+            cells = [f"{100 * error[n]:.3f} % ({100 * error[n + '@period']:.3f} %, {100 * error[n + '@swing']:.3f} %)" for _, n in RECORDED]
+            print(f"| {mode} | " + " | ".join(cells) + f" | {error['samples']} |")
 
 
 if __name__ == "__main__":
