@@ -23,6 +23,18 @@
 //! section change always falls on a node (the lumped-mass node of Eq. 20; used at every
 //! node, it also covers uniform strings).
 //!
+//! Each segment's geometry comes from the well between its two end nodes: it turns by the
+//! angle the well turns through along it (∫ |κ| ds) and its curvature vector lies along the
+//! chord of its end tangents: on one minimum-curvature arc that is the arc's curvature at
+//! the segment's middle; a segment straddling a station (the kick-off, the end of a build)
+//! turns by the part of the bend it holds, so the mesh turns the survey's exact angle at
+//! any Δs and the loads move smoothly (O(Δs²)) as the nodes shift against the stations.
+//! Sampling the curvature at the midpoint instead made such a segment turn by all or none
+//! of Δs/R, a hook-load step of about μ T Δs/R (issue 21). The inclination and tangent stay
+//! the middle's: φ(s) is continuous, so they are a second-order quadrature that moves
+//! smoothly with the nodes, and the weight-only normal force, which sees no curvature, is
+//! untouched by the rule.
+//!
 //! Buoyancy (SPEC §9): the weight per length in mud is m g (1 − ρ_mud / ρ_steel), the
 //! displaced volume being the mass over the steel density, tool joints included, as T&D
 //! programs do. The pipe body's areas A_i, A_o still carry the pressures (Eqs. 2, 5).
@@ -37,6 +49,7 @@ use crate::limits::MAX_SEGMENTS;
 use crate::surge::{Surge, SurgeSegment, annulus_flow_constants};
 use crate::well::Well;
 use model_kit::units::GRAVITY_M_S2;
+use nalgebra::Vector3;
 
 /// Per-segment and per-node constants of a discretised string in its well.
 #[derive(Debug, Clone)]
@@ -64,11 +77,12 @@ pub struct Mesh {
     pub seg_pressure_term: Vec<f64>,
     /// Distributed load f = q_e g cos φ − π D_o τ_wo − A_o G_o [N/m] (Eq. 14, SPEC §2).
     pub seg_load: Vec<f64>,
-    /// Curvature k = |κ| the contact force sees [1/m] (0 with a weight-only normal force).
+    /// Curvature k = |κ| the contact force sees [1/m]: the angle the well turns through
+    /// along the segment over its length (0 with a weight-only normal force).
     pub seg_curvature: Vec<f64>,
     /// q_e g κ_z: buoyed weight per length times the vertical component of the curvature
     /// vector κ = dt/ds [N/m²] (q_e g k n_z in the paper's Frenet terms; 0 with a
-    /// weight-only normal force).
+    /// weight-only normal force); κ of length k along the chord of the end tangents.
     pub seg_weight_curvature: Vec<f64>,
     /// (q_e g)² (1 − t_z²) = (q_e g sin φ)²: the squared weight component normal to the
     /// pipe [N²/m²]: (q_e g)² (n_z² + b_z²) in the paper's terms.
@@ -179,6 +193,43 @@ fn vertical_depth(well: &Well, md: f64) -> f64 {
     (0..steps as usize)
         .map(|k| well.frame_at((k as f64 + 0.5) * ds).inclination.cos() * ds)
         .sum()
+}
+
+/// A segment's geometry: its turning from the well between its end nodes, not the
+/// curvature at one point of it, so that a segment straddling a survey station (the
+/// kick-off, the end of a build) turns by the well's angle over it and the mesh turns the
+/// survey's total angle at any Δs (issue 21); its tangent, which the weight terms need to
+/// second order only (φ(s) is continuous), at its middle.
+struct SegmentGeometry {
+    /// Unit tangent at the segment's middle.
+    tangent: Vector3<f64>,
+    /// Inclination at the segment's middle [rad].
+    inclination: f64,
+    /// Mean curvature k: the well's turning between the end nodes over the length [1/m].
+    curvature: f64,
+    /// Vertical component of the curvature vector of length k along t₂ − t₁, the chord of
+    /// the end tangents (the curvature vector at the middle of a segment on one arc) [1/m].
+    curvature_z: f64,
+}
+
+impl SegmentGeometry {
+    /// The geometry of the segment of `well` from measured depth `top` to `bottom` [m].
+    fn new(well: &Well, top: f64, bottom: f64) -> Self {
+        let middle = well.frame_at(0.5 * (top + bottom));
+        let chord = well.frame_at(bottom).tangent - well.frame_at(top).tangent;
+        let chord_length = chord.norm();
+        let curvature = well.turning_between(top, bottom) / (bottom - top);
+        SegmentGeometry {
+            tangent: middle.tangent,
+            inclination: middle.inclination,
+            curvature,
+            curvature_z: if chord_length > 0.0 {
+                curvature * chord.z / chord_length
+            } else {
+                0.0
+            },
+        }
+    }
 }
 
 impl Mesh {
@@ -313,10 +364,10 @@ impl Mesh {
             seg_pipe: Vec::with_capacity(n_seg),
             seg_buoyed_weight: Vec::with_capacity(n_seg),
         };
-        let frames: Vec<_> = (0..n_seg)
-            .map(|i| well.frame_at(0.5 * (mesh.node_md[i] + mesh.node_md[i + 1])))
+        let geometry: Vec<_> = (0..n_seg)
+            .map(|i| SegmentGeometry::new(well, mesh.node_md[i], mesh.node_md[i + 1]))
             .collect();
-        for (i, ((section, ds), frame)) in segs.iter().zip(&frames).enumerate() {
+        for (i, ((section, ds), geometry)) in segs.iter().zip(&geometry).enumerate() {
             let steel = section.steel_area();
             // Eq. 3 with the SPEC fixes: a mass per length (times g in the force balance),
             // the displaced volume from the mass and the steel density (§9).
@@ -325,19 +376,19 @@ impl Mesh {
             let ea = section.young_modulus * steel;
             mesh.seg_length.push(*ds);
             mesh.seg_stiffness.push(ea / ds);
-            let t = frame.tangent;
+            let t = geometry.tangent;
             // Weight-only normal force (Aarsnes & Shor): the contact force sees no curvature.
             let seen = match friction.normal_force {
                 NormalForce::SoftString => 1.0,
                 NormalForce::WeightOnly => 0.0,
             };
-            mesh.seg_curvature.push(seen * frame.curvature());
+            mesh.seg_curvature.push(seen * geometry.curvature);
             mesh.seg_weight_curvature
-                .push(seen * buoyed_weight * frame.curvature_vector.z);
+                .push(seen * buoyed_weight * geometry.curvature_z);
             mesh.seg_weight_normal_sq
                 .push(buoyed_weight * buoyed_weight * (t.x * t.x + t.y * t.y));
             mesh.seg_linear_mass.push(section.linear_mass);
-            mesh.seg_inclination.push(frame.inclination);
+            mesh.seg_inclination.push(geometry.inclination);
             mesh.seg_pipe
                 .push((section.od, section.id, section.poisson_ratio));
             mesh.seg_buoyed_weight.push(buoyed_weight);
@@ -345,8 +396,8 @@ impl Mesh {
             mesh.seg_mu_static.push(mu.stick);
             mesh.seg_mu_dynamic.push(mu.slide);
             let (k, kz, normal_sq) = (
-                frame.curvature(),
-                buoyed_weight * frame.curvature_vector.z,
+                geometry.curvature,
+                buoyed_weight * geometry.curvature_z,
                 buoyed_weight * buoyed_weight * (t.x * t.x + t.y * t.y),
             );
             mesh.seg_limits.push(SegmentLimits::new(

@@ -290,6 +290,23 @@ impl Well {
             .fold((0.0, 0.0), |best, k| if k.0 > best.0 { k } else { best })
     }
 
+    /// Angle the well turns through between measured depths `from` ≤ `to` [rad]: ∫ |κ| ds,
+    /// each minimum-curvature arc's dogleg times the share of the arc in [`from`, `to`].
+    pub fn turning_between(&self, from: f64, to: f64) -> f64 {
+        self.stations
+            .windows(2)
+            .filter(|w| to > w[0].md && from < w[1].md)
+            .map(|w| {
+                let inside = to.min(w[1].md) - from.max(w[0].md);
+                let (a, b) = (
+                    tangent(w[0].inclination, w[0].azimuth),
+                    tangent(w[1].inclination, w[1].azimuth),
+                );
+                dogleg(&a, &b) * (inside / (w[1].md - w[0].md))
+            })
+            .sum()
+    }
+
     /// Minimum-curvature geometry at measured depth `md` (clamped to the well).
     pub fn frame_at(&self, md: f64) -> Frame {
         let md = md.clamp(0.0, self.total_depth());

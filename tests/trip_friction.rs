@@ -28,12 +28,10 @@ const SETTLE_S: f64 = 10.0;
 const STANDS: i32 = 10;
 /// The mud's drag on the moving pipe [N·s/m²] (the Couette term off, so the drag is this).
 const DRAG: f64 = 50.0;
-/// Segment length [m]: a quarter stand, so that the nodes left by a connection and those
-/// of a string meshed afresh sit at the same depths (see the test's comment).
-const SEGMENT_M: f64 = 7.0;
 
 /// The paper's well (vertical to 1000 m, 300 m radius to horizontal, TD 2700 m), string,
-/// friction (μ_s 0.25, μ_d 0.2) and mud, the bit 103 m off TD (2597 m: 371 segments).
+/// friction (μ_s 0.25, μ_d 0.2) and mud, the bit 103 m off TD (2597 m: 289 segments of the
+/// default 9 m).
 fn deviated_well() -> ModelConfig {
     let mut c = ModelConfig::default();
     c.friction.model = FrictionModel::ElasticKarnopp;
@@ -41,7 +39,6 @@ fn deviated_well() -> ModelConfig {
     c.fluid.mud_damping_scale = 0.0;
     c.fluid.pipe_drag_coefficient = DRAG;
     c.string.bit_depth = 2597.0;
-    c.numerics.segment_length = SEGMENT_M;
     c
 }
 
@@ -120,13 +117,14 @@ fn move_stand(sim: &mut Simulation, down: bool) -> f64 {
 // steady state and the state carried over the connections. And of the string meshed afresh
 // with the bit 28 m higher per stand, which tests the connection's re-meshing too.
 //
-// Δs = 7 m and a 2597 m string (371 segments) make the connections' mesh and the fresh one
-// the same nodes at every stand, with the same depths against the kick-off and the end of
-// the build. The mesh samples each segment's curvature at its midpoint, so a segment
-// straddling either turns by 0 or Δs/R at once, and with Δs = 9 m, where a stand is not a
-// whole number of segments, the nodes shift by 1 m against the well per stand and the hook
-// load jumps by up to about μ T Δs/R ≈ 1.8 kN (0.2-0.4 % of it) whenever a midpoint crosses
-// one: 30-60 % of a stand's fall (docs/validation.md). Not what this test is about.
+// At the default Δs = 9 m a stand is not a whole number of segments: the nodes the
+// connections keep shift by 1 m against the well per stand, and the fresh mesh's nodes are
+// elsewhere again. Each segment turns by the angle the well turns along it (src/mesh.rs), so
+// where the nodes fall against the kick-off and the end of the build moves the load by the
+// scheme's O(Δs²) only (tests/well_geometry.rs), not by μ T Δs/R ≈ 1.8 kN as the
+// curvature sampled at each segment's midpoint did, which made the per-stand fall jump by
+// up to ±60 % (1384, 2212, 1367 N) and this test use Δs = 7 m, where the two meshes share
+// their nodes.
 //
 // Tolerances, set before the runs. The mid-pull is 45 s after the ramp; the drag damps the
 // axial waves at c/(2 m) = 0.86 1/s and the sliding friction does not excite them, so the
@@ -158,14 +156,6 @@ fn trip(down: bool) {
         let mut afresh = c.clone();
         afresh.string.bit_depth = start - f64::from(per_stand * stand) * STAND_M;
         let fresh_mesh = afresh.mesh(Path::new(".")).unwrap();
-        assert_eq!(
-            fresh_mesh.node_md.len(),
-            mesh.node_md.len(),
-            "stand {stand}"
-        );
-        for (a, b) in fresh_mesh.node_md.iter().zip(&mesh.node_md) {
-            assert!((a - b).abs() < 1e-6, "stand {stand}: node at {a} vs {b} m");
-        }
         fresh.push(soft_string(&fresh_mesh, mode, velocity));
         johancsik.push(static_hook_load(&fresh_mesh, mode, 0.0));
         ours.push(move_stand(&mut sim, down));

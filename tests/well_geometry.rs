@@ -276,3 +276,142 @@ fn three_dimensional_survey_matches_an_independent_soft_string() {
         "friction acts"
     );
 }
+
+/// The angle the survey `stations` turn through between MD 0 and `depth` [rad]: each
+/// interval's dogleg (the angle between its end tangents) times the share of it above
+/// `depth` (the minimum-curvature arc turns uniformly).
+fn survey_turning(stations: &[Station], depth: f64) -> f64 {
+    stations
+        .windows(2)
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let dogleg = unit_tangent(a.1.to_radians(), a.2.to_radians())
+                .angle(&unit_tangent(b.1.to_radians(), b.2.to_radians()));
+            dogleg * ((depth.min(b.0) - a.0) / (b.0 - a.0)).clamp(0.0, 1.0)
+        })
+        .sum()
+}
+
+// Compared with: the survey itself. Whatever Δs and wherever the nodes fall against the
+// kick-off, the end of the build and the 3-D well's stations, the segments' curvatures
+// times their lengths add up to the survey's turning (the sum of its doglegs) to rounding.
+// A curvature sampled at each segment's midpoint turns a segment straddling a station by
+// all or none of the angle the well turns along it, off by up to Δs/R per station.
+#[test]
+fn the_mesh_turns_the_survey_angle_at_any_segment_length() {
+    let three_d = [
+        (0.0, 0.0, 0.0),
+        (800.0, 0.0, 0.0),
+        (1400.0, 60.0, 120.0),
+        (2000.0, 60.0, 120.0),
+        (2600.0, 30.0, 245.0),
+        (3000.0, 30.0, 245.0),
+    ];
+    for (tag, stations) in [("paper", paper_well(0.0)), ("3d", three_d.to_vec())] {
+        let survey = survey_file(&format!("turning-{tag}"), &stations);
+        for segment in [9.0, 7.0, 4.5] {
+            for shift in 0..9 {
+                let mut c = in_air(&survey, 0.2, segment);
+                c.string.bit_depth = 2591.0 + f64::from(shift);
+                let mesh = c.mesh(Path::new(".")).unwrap();
+                let turning: f64 = (mesh.seg_curvature.iter())
+                    .zip(&mesh.seg_length)
+                    .map(|(k, ds)| k * ds)
+                    .sum();
+                let expected = survey_turning(&stations, c.string.bit_depth);
+                assert!(
+                    (turning - expected).abs() < 1e-9,
+                    "{tag} well, Δs {segment} m, bit at {} m: the mesh turns {turning} rad, the survey {expected} rad",
+                    c.string.bit_depth
+                );
+            }
+        }
+    }
+}
+
+/// Closed-form static soft-string hook load (Johancsik) of a uniform string of weight `w`
+/// [N/m] hanging to `bit_depth` [m] in the paper's profile: vertical to `kop`, a build of
+/// radius `r` to horizontal, horizontal below, the bit free; `mu` signed (+ pulling out).
+///
+/// Horizontal: F = μ w L at the end of the build. Build, s = r φ down the hole: the
+/// contact force is |F / r − w sin φ| (high side while the tension wins, low side below),
+/// so with σ the side's sign and m = μ σ, dF/dφ = −w r cos φ − m (F − w r sin φ), linear:
+/// F = C e^{−m φ} + A sin φ + B cos φ with A = w r (m² − 1) / (1 + m²),
+/// B = −2 m w r / (1 + m²). Going up (φ falling) F − w r sin φ only ever turns from
+/// negative to positive (where it is 0 its φ-derivative is −2 w r cos φ), so the string
+/// leaves the low side at most once, at a φ* found by bisection. Vertical: + w kop.
+fn closed_form_hook_load(kop: f64, r: f64, bit_depth: f64, w: f64, mu: f64) -> f64 {
+    use std::f64::consts::FRAC_PI_2;
+    let wr = w * r;
+    // The build's solution from (φ0, F0) on the side of sign `side`, at φ.
+    let solution = |phi0: f64, f0: f64, side: f64| {
+        let m = mu * side;
+        let (a, b) = (
+            wr * (m * m - 1.0) / (1.0 + m * m),
+            -2.0 * m * wr / (1.0 + m * m),
+        );
+        let c = (f0 - a * phi0.sin() - b * phi0.cos()) * (m * phi0).exp();
+        move |phi: f64| c * (-m * phi).exp() + a * phi.sin() + b * phi.cos()
+    };
+    let bottom = mu * w * (bit_depth - kop - r * FRAC_PI_2);
+    let side = |f: f64, phi: f64| (f - wr * phi.sin()).signum();
+    let first_side = side(bottom, FRAC_PI_2);
+    let first = solution(FRAC_PI_2, bottom, first_side);
+    let excess = |phi: f64| first(phi) - wr * phi.sin();
+    let top_of_build = if first_side < 0.0 && excess(0.0) > 0.0 {
+        let (mut low, mut high) = (0.0, FRAC_PI_2);
+        for _ in 0..200 {
+            let mid = 0.5 * (low + high);
+            if excess(mid) > 0.0 {
+                low = mid;
+            } else {
+                high = mid;
+            }
+        }
+        let switch = 0.5 * (low + high);
+        solution(switch, wr * switch.sin(), 1.0)(0.0)
+    } else {
+        first(0.0)
+    };
+    top_of_build + w * kop
+}
+
+// Compared with: the closed form above, in air, μ 0.2, the bit 1120-1128 m into the
+// horizontal, at Δs 9, 7 and 4.5 m: the static pick-up and slack-off loads (the steady
+// state of a slow trip, tests/trip_friction.rs) must not depend on where the nodes fall
+// against the kick-off and the end of the build beyond the scheme's second-order error.
+// Sampled at the midpoints, a straddling segment's curvature was all or nothing, and the
+// load moved by up to μ T Δs / (2 R) (0.9 kN at 9 m, 2e-3 of it; measured up to 9.9e-4,
+// 7.8e-4, 6.9e-4 at 9, 7, 4.5 m: not converging) as the nodes shift. Turning each segment
+// by the well's angle along it leaves the truncation error of the staggered balance (one
+// force and one geometry per segment), O(Δs²): asserted below 1e-4 (Δs / 9 m)², i.e. 45 N
+// at 9 m; measured 2.3e-5, 1.7e-5, 4.6e-6 (2-4e-7 Δs²/m² at the three Δs).
+#[test]
+fn the_static_hook_load_is_the_closed_form_soft_string_at_any_segment_length() {
+    let survey = survey_file("closed-form", &paper_well(0.0));
+    let mu = 0.2;
+    for segment in [9.0, 7.0, 4.5] {
+        let mut worst: f64 = 0.0;
+        for shift in 0..9 {
+            let mut c = in_air(&survey, mu, segment);
+            c.string.bit_depth = 2591.0 + f64::from(shift);
+            let w = c.string.sections[0].linear_mass * GRAVITY_M_S2;
+            let [pick_up, slack_off, _] = static_loads(&c, 0.0);
+            for (name, model, mu) in [("pick-up", pick_up, mu), ("slack-off", slack_off, -mu)] {
+                let exact = closed_form_hook_load(1000.0, 300.0, c.string.bit_depth, w, mu);
+                let error = model / exact - 1.0;
+                worst = worst.max(error.abs());
+                println!(
+                    "Δs {segment} m, bit {} m, {name}: {model:.1} N, closed form {exact:.1} N ({error:+.2e})",
+                    c.string.bit_depth
+                );
+            }
+        }
+        println!("Δs {segment} m: worst {worst:.2e}");
+        let bound = 1e-4 * (segment / 9.0_f64).powi(2);
+        assert!(
+            worst < bound,
+            "Δs {segment} m: the static load is off the closed form by up to {worst:.2e}, more than {bound:.2e}"
+        );
+    }
+}
