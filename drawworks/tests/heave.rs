@@ -4,44 +4,17 @@
 //! ground; an active drum loop leaves the residual of its lag and bandwidth; the motor
 //! stays within its limits and says so when it cannot follow.
 
+mod common;
+
 use std::f64::consts::TAU;
+
+use common::{STEP_S, STRING_LOAD_N, abs, div, harmonic, heave, mul};
 
 use drawworks::model::gas_force;
 use drawworks::{
     ControlMode, Drawworks, DrawworksConfig, Error, HeaveCompensation, HeaveProfile, StepInputs,
 };
 use model_kit::units::GRAVITY_M_S2;
-
-/// Off-bottom string load on the hook [N].
-const STRING_LOAD_N: f64 = 400e3;
-/// Communication step of the test's coupling [s].
-const STEP_S: f64 = 1e-3;
-/// Complex number (re, im).
-type C = (f64, f64);
-
-fn mul(a: C, b: C) -> C {
-    (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
-}
-
-fn div(a: C, b: C) -> C {
-    let d = b.0 * b.0 + b.1 * b.1;
-    ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
-}
-
-fn abs(a: C) -> f64 {
-    a.0.hypot(a.1)
-}
-
-/// The first harmonic of `x` at ω over the samples (whole periods, uniform): a e^{iωt}.
-fn harmonic(samples: &[(f64, f64)], w: f64) -> C {
-    let n = samples.len() as f64;
-    let (mut re, mut im) = (0.0, 0.0);
-    for &(t, x) in samples {
-        re += x * (w * t).cos();
-        im -= x * (w * t).sin();
-    }
-    (2.0 * re / n, 2.0 * im / n)
-}
 
 /// One run: the heave `profile`, the string a spring `k_s` to the ground below the hook
 /// (0: off bottom, a constant load), `inputs` otherwise; returns the drawworks after
@@ -101,15 +74,6 @@ fn run(
 
 fn column(r: &Run, i: usize) -> Vec<(f64, f64)> {
     r.samples.iter().map(|s| (s[0], s[i])).collect()
-}
-
-fn heave(period: f64, amplitude: f64) -> HeaveProfile {
-    HeaveProfile {
-        amplitude,
-        period,
-        start: 0.0,
-        ramp: 2.0 * period,
-    }
 }
 
 fn passive() -> DrawworksConfig {

@@ -10,55 +10,18 @@
 //! drum, whose drive feeds the measured fast-line tension forward, leaves the residual of
 //! its loop's lag and bandwidth (its test in `tests/heave.rs` runs frictionless sheaves).
 
+mod common;
+
 use std::f64::consts::TAU;
+
+use common::{STEP_S, STRING_LOAD_N, abs, div, harmonic, heave, mul};
 
 use drawworks::{
     ControlMode, Drawworks, DrawworksConfig, HeaveCompensation, HeaveProfile, StepInputs,
 };
 
-/// Off-bottom string load on the hook [N].
-const STRING_LOAD_N: f64 = 400e3;
-/// Communication step of the test's coupling [s].
-const STEP_S: f64 = 1e-3;
 /// The sheave efficiency of the default drawworks [1].
 const DEFAULT_EFFICIENCY: f64 = 0.9615;
-
-/// Complex number (re, im).
-type C = (f64, f64);
-
-fn mul(a: C, b: C) -> C {
-    (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0)
-}
-
-fn div(a: C, b: C) -> C {
-    let d = b.0 * b.0 + b.1 * b.1;
-    ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
-}
-
-fn abs(a: C) -> f64 {
-    a.0.hypot(a.1)
-}
-
-/// The first harmonic a e^{iωt} of samples (t, x) over whole periods, uniform.
-fn harmonic(samples: &[(f64, f64)], w: f64) -> C {
-    let n = samples.len() as f64;
-    let (mut re, mut im) = (0.0, 0.0);
-    for &(t, x) in samples {
-        re += x * (w * t).cos();
-        im -= x * (w * t).sin();
-    }
-    (2.0 * re / n, 2.0 * im / n)
-}
-
-/// A heave of `amplitude` m at `period` s brought in over two periods.
-fn heave(period: f64, amplitude: f64) -> HeaveProfile {
-    HeaveProfile {
-        amplitude,
-        period,
-        start: 0.0,
-        ramp: 2.0 * period,
-    }
-}
 
 /// The samples of one run over its last `periods` whole periods after three to settle:
 /// (time, hook up, block up, heave residual, sheave friction state σ), and the warnings.
