@@ -8,7 +8,10 @@ mod common;
 
 use std::f64::consts::TAU;
 
-use common::{STEP_S, STRING_LOAD_N, abs, div, harmonic, heave, mul};
+use common::{
+    STEP_S, STRING_LOAD_N, abs, assert_within_the_loop, div, harmonic, heave, mul,
+    spring_string_inputs,
+};
 
 use drawworks::model::gas_force;
 use drawworks::{
@@ -43,15 +46,7 @@ fn run(
     for k in 0..steps {
         let t = k as f64 * STEP_S;
         let (h, v) = profile.at(t);
-        let o = *dw.outputs();
-        let inputs = StepInputs {
-            hook_load: STRING_LOAD_N - k_s * o.hook_displacement,
-            hook_load_rate: -k_s * o.hook_velocity,
-            brake_engaged: brake,
-            rig_heave: h,
-            rig_heave_velocity: v,
-            ..StepInputs::default()
-        };
+        let inputs = spring_string_inputs(dw.outputs(), k_s, brake, (h, v));
         dw.step(STEP_S, &inputs).unwrap();
         warnings.extend(dw.take_warnings());
         if k + 1 > first {
@@ -247,14 +242,7 @@ fn active_compensation_leaves_the_residual_of_its_lag_and_bandwidth() {
             "active T = {period} s: residual ours {:.4} (hook {:.4}), closed form {closed:.4}",
             residual, hook
         );
-        assert!(
-            (residual / closed - 1.0).abs() < 0.10,
-            "T = {period}: {residual} vs {closed}"
-        );
-        assert!(
-            (hook / closed - 1.0).abs() < 0.10,
-            "T = {period}: {hook} vs {closed}"
-        );
+        assert_within_the_loop(period, residual, hook, closed);
         let peak = r.samples.iter().map(|s| s[4].abs()).fold(0.0, f64::max);
         assert!(peak <= c.motor_power_limit * (1.0 + 1e-9), "{peak} W");
         assert!(r.warnings.is_empty(), "{:?}", r.warnings);

@@ -14,11 +14,12 @@ mod common;
 
 use std::f64::consts::TAU;
 
-use common::{STEP_S, STRING_LOAD_N, abs, div, harmonic, heave, mul};
-
-use drawworks::{
-    ControlMode, Drawworks, DrawworksConfig, HeaveCompensation, HeaveProfile, StepInputs,
+use common::{
+    STEP_S, STRING_LOAD_N, abs, assert_within_the_loop, div, harmonic, heave, mul,
+    spring_string_inputs,
 };
+
+use drawworks::{ControlMode, Drawworks, DrawworksConfig, HeaveCompensation, HeaveProfile};
 
 /// The sheave efficiency of the default drawworks [1].
 const DEFAULT_EFFICIENCY: f64 = 0.9615;
@@ -53,15 +54,7 @@ fn run(config: DrawworksConfig, profile: HeaveProfile, k_s: f64, brake: bool) ->
     };
     for k in 0..steps {
         let (h, v) = profile.at(k as f64 * STEP_S);
-        let o = *dw.outputs();
-        let inputs = StepInputs {
-            hook_load: STRING_LOAD_N - k_s * o.hook_displacement,
-            hook_load_rate: -k_s * o.hook_velocity,
-            brake_engaged: brake,
-            rig_heave: h,
-            rig_heave_velocity: v,
-            ..StepInputs::default()
-        };
+        let inputs = spring_string_inputs(dw.outputs(), k_s, brake, (h, v));
         dw.step(STEP_S, &inputs).unwrap();
         r.warnings += dw.take_warnings().len();
         if k + 1 > first {
@@ -206,14 +199,7 @@ fn active_residual_with_the_default_efficiency_matches_the_loop() {
         );
         // The drum does reverse: the sheave friction turns over fully each half wave.
         assert!(sigma > 0.99, "T = {period}: |σ| only {sigma}");
-        assert!(
-            (residual / closed - 1.0).abs() < 0.10,
-            "T = {period}: {residual} vs {closed}"
-        );
-        assert!(
-            (hook / closed - 1.0).abs() < 0.10,
-            "T = {period}: {hook} vs {closed}"
-        );
+        assert_within_the_loop(period, residual, hook, closed);
         assert_eq!(r.warnings, 0, "T = {period}");
     }
 }

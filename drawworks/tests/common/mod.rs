@@ -1,8 +1,8 @@
 //! What the heave tests share: the off-bottom load and coupling step, the complex
 //! arithmetic of the closed forms, the first harmonic of a sampled run, and a heave
-//! brought in over two periods.
+//! brought in over two periods, the inputs of a drawworks over a spring string.
 
-use drawworks::HeaveProfile;
+use drawworks::{HeaveProfile, Outputs, StepInputs};
 
 /// Off-bottom string load on the hook [N].
 pub const STRING_LOAD_N: f64 = 400e3;
@@ -47,4 +47,30 @@ pub fn heave(period: f64, amplitude: f64) -> HeaveProfile {
         start: 0.0,
         ramp: 2.0 * period,
     }
+}
+
+/// The inputs of a drawworks whose hook carries the off-bottom load on a string that is a
+/// spring `k_s` to the ground, the floor heaving at `heave` (position, velocity).
+pub fn spring_string_inputs(o: &Outputs, k_s: f64, brake: bool, heave: (f64, f64)) -> StepInputs {
+    StepInputs {
+        hook_load: STRING_LOAD_N - k_s * o.hook_displacement,
+        hook_load_rate: -k_s * o.hook_velocity,
+        brake_engaged: brake,
+        rig_heave: heave.0,
+        rig_heave_velocity: heave.1,
+        ..StepInputs::default()
+    }
+}
+
+/// Asserts the active residual and the hook's own motion at `period` within 10 % of the
+/// loop's closed form.
+pub fn assert_within_the_loop(period: f64, residual: f64, hook: f64, closed: f64) {
+    assert!(
+        (residual / closed - 1.0).abs() < 0.10,
+        "T = {period}: {residual} vs {closed}"
+    );
+    assert!(
+        (hook / closed - 1.0).abs() < 0.10,
+        "T = {period}: {hook} vs {closed}"
+    );
 }
