@@ -185,6 +185,26 @@ fn block_at(series: &[RigSample], t: f64) -> f64 {
         + (b.hook_displacement - a.hook_displacement) * (t - a.time) / (b.time - a.time)
 }
 
+/// Asserts a stand's bit depth within 1 cm of the hand calculation `expected`, printing
+/// its parts: the stands' `stretch` and the Poisson change (`poisson`: its sense, metres).
+fn check_bit_depth(r: &StandRecord, expected: f64, stand: f64, stretch: f64, poisson: (&str, f64)) {
+    let (sense, poisson) = poisson;
+    println!(
+        "stand {}: bit {:.4} m, hand {expected:.4} m ({:+.4} m): {} stands {:.1} m, their stretch {stretch:.4} m, Poisson {sense} {poisson:.4} m",
+        r.stand,
+        r.bit_depth,
+        r.bit_depth - expected,
+        r.stand,
+        f64::from(r.stand) * stand
+    );
+    assert!(
+        (r.bit_depth - expected).abs() < 0.01,
+        "stand {}: bit {} m, hand {expected} m",
+        r.stand,
+        r.bit_depth
+    );
+}
+
 /// The checks of a trip's stands that read the same both ways; `way` +1 out, −1 in;
 /// `length(k)` the string's length while stand k travels.
 fn check_stands(run: &Run, file: &RigFile, hand: &Hand, length: impl Fn(u32) -> f64) {
@@ -328,20 +348,7 @@ fn ten_stands_out_of_a_vertical_hole_by_hand() {
         poisson += hand.poisson_lengthening(DEPTH_M - k * hand.stand);
         let stretch = hand.stretch(DEPTH_M, 0.0, k * hand.stand);
         let expected = DEPTH_M - k * hand.stand - stretch + poisson;
-        println!(
-            "stand {}: bit {:.4} m, hand {expected:.4} m ({:+.4} m): {} stands {:.1} m, their stretch {stretch:.4} m, Poisson lengthening {poisson:.4} m",
-            r.stand,
-            r.bit_depth,
-            r.bit_depth - expected,
-            r.stand,
-            k * hand.stand
-        );
-        assert!(
-            (r.bit_depth - expected).abs() < 0.01,
-            "stand {}: bit {} m, hand {expected} m",
-            r.stand,
-            r.bit_depth
-        );
+        check_bit_depth(r, expected, hand.stand, stretch, ("lengthening", poisson));
     }
 }
 
@@ -367,19 +374,6 @@ fn ten_stands_into_a_vertical_hole_by_hand() {
         stretch += hand.stretch(length, 0.0, hand.stand);
         poisson += hand.poisson_lengthening(length - hand.stand);
         let expected = start + k * hand.stand + stretch - poisson;
-        println!(
-            "stand {}: bit {:.4} m, hand {expected:.4} m ({:+.4} m): {} stands {:.1} m, their stretch {stretch:.4} m, Poisson shortening {poisson:.4} m",
-            r.stand,
-            r.bit_depth,
-            r.bit_depth - expected,
-            r.stand,
-            k * hand.stand
-        );
-        assert!(
-            (r.bit_depth - expected).abs() < 0.01,
-            "stand {}: bit {} m, hand {expected} m",
-            r.stand,
-            r.bit_depth
-        );
+        check_bit_depth(r, expected, hand.stand, stretch, ("shortening", poisson));
     }
 }
